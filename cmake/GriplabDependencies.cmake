@@ -1,0 +1,18 @@
+# Third-party libraries, all from Debian's registry (see scripts in .ci/ and README).
+find_package(PkgConfig REQUIRED)
+# Double-precision Bullet: Debian ships it as the *-float64 libraries with bullet-float64.pc.
+pkg_check_modules(BULLET64 REQUIRED IMPORTED_TARGET bullet-float64)
+find_library(GRIPLAB_HACD_LIB NAMES HACD-float64 REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(assimp REQUIRED)
+find_package(tomlplusplus QUIET)
+if(NOT TARGET tomlplusplus::tomlplusplus)
+  pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
+  add_library(tomlplusplus::tomlplusplus ALIAS PkgConfig::TOMLPP)
+endif()
+find_package(CLI11 CONFIG REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(SQLite3 REQUIRED)
+find_package(Threads REQUIRED)
+find_package(MPI QUIET COMPONENTS CXX)
+find_program(GNUPLOT_EXECUTABLE gnuplot)

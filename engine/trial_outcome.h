@@ -1,0 +1,38 @@
+#pragma once
+// Outcome of one grasp trial and its continuous metrics (SPEC §3, "Outcomes").
+//
+// The label is the first that applies, in this order:
+//   invalid  - the simulation failed (NaN, explosion, tunnelling); `invalid_reason` says how,
+//   damaged  - a fragile object's damage criterion was exceeded,
+//   slipped  - the object left the grasp, or slid more than the card's tolerance after the lift,
+//   held     - none of the above.
+// `slipped` and `damaged` are also reported as independent booleans.
+
+#include <optional>
+#include <string>
+#include <string_view>
+
+namespace griplab::engine {
+
+enum class Outcome { held, slipped, damaged, invalid };
+
+[[nodiscard]] std::string_view to_string(Outcome outcome);
+/// Parses "held", "slipped", "damaged" or "invalid"; nullopt for anything else.
+[[nodiscard]] std::optional<Outcome> outcome_from_string(std::string_view text);
+
+struct TrialMetrics {
+  bool slipped = false;
+  bool damaged = false;
+  double peak_grip_N = 0.0;     ///< largest measured grip (mean pad normal force) during the trial
+  double final_grip_N = 0.0;    ///< measured grip at the end of the trial
+  double peak_contact_N = 0.0;  ///< largest single-pad normal force (the damage criterion's input)
+  double slip_mm = 0.0;         ///< largest object displacement relative to the hand after lift start
+  double lift_mm = 0.0;         ///< object height gain at the end of the trial
+  double sim_s = 0.0;           ///< simulated time
+  std::string invalid_reason;   ///< empty unless the simulation failed
+};
+
+/// The single label of SPEC §3 from the metrics (invalid if `invalid_reason` is not empty).
+[[nodiscard]] Outcome classify(const TrialMetrics& metrics);
+
+}  // namespace griplab::engine

@@ -1,0 +1,17 @@
+file(GLOB GRIPLAB_EXPERIMENTS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+list(FILTER GRIPLAB_EXPERIMENTS_SOURCES EXCLUDE REGEX ".*/main\\.cpp$")
+add_library(griplab_experiments STATIC ${GRIPLAB_EXPERIMENTS_SOURCES})
+target_include_directories(griplab_experiments PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(griplab_experiments
+  PUBLIC griplab_engine griplab_policies
+  PRIVATE tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json SQLite::SQLite3 Threads::Threads)
+target_compile_definitions(griplab_experiments PRIVATE
+  GRIPLAB_VERSION="${PROJECT_VERSION}" GRIPLAB_GIT_SHA="${GRIPLAB_GIT_SHA}"
+  GRIPLAB_BUILD_TYPE="${CMAKE_BUILD_TYPE}" GRIPLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  $<$<BOOL:${GNUPLOT_EXECUTABLE}>:GRIPLAB_GNUPLOT="${GNUPLOT_EXECUTABLE}">)
+griplab_warnings(griplab_experiments)
+
+add_executable(griplab ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
+target_link_libraries(griplab PRIVATE griplab_experiments CLI11::CLI11)
+set_target_properties(griplab PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+griplab_warnings(griplab)
