@@ -1,0 +1,110 @@
+#include "engine/bullet_object_shape.h"
+
+#include "engine/input_error.h"
+
+#include <Eigen/Eigenvalues>
+
+#include <cmath>
+#include <numbers>
+
+namespace griplab::engine {
+namespace {
+
+btVector3 to_bt(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+
+btTransform to_bt(const Eigen::Isometry3d& T) {
+  const Eigen::Matrix3d R = T.rotation();
+  btMatrix3x3 basis(R(0, 0), R(0, 1), R(0, 2), R(1, 0), R(1, 1), R(1, 2), R(2, 0), R(2, 1),
+                    R(2, 2));
+  return btTransform(basis, to_bt(Eigen::Vector3d(T.translation())));
+}
+
+/// Inertia tensor (about the centroid, shape axes) of a solid primitive of mass m.
+Eigen::Matrix3d primitive_inertia(const ObjectSpec& s) {
+  const double m = s.mass_kg;
+  Eigen::Vector3d d;
+  switch (s.shape) {
+    case ShapeKind::box: {
+      const Eigen::Vector3d e = s.size_m.cwiseProduct(s.size_m);
+      d = m / 12.0 * Eigen::Vector3d(e.y() + e.z(), e.x() + e.z(), e.x() + e.y());
+      break;
+    }
+    case ShapeKind::sphere: {
+      const double r = s.size_m[0];
+      d = Eigen::Vector3d::Constant(0.4 * m * r * r);
+      break;
+    }
+    case ShapeKind::cylinder: {
+      const double r = s.size_m[0];
+      const double h = s.size_m[2];
+      const double ixx = m * (3.0 * r * r + h * h) / 12.0;
+      d = Eigen::Vector3d(ixx, ixx, 0.5 * m * r * r);
+      break;
+    }
+    case ShapeKind::mesh: d.setOnes(); break;
+  }
+  return d.asDiagonal();
+}
+
+/// Moves an inertia tensor from the centroid to a point offset by `c` (parallel axis theorem).
+Eigen::Matrix3d shifted_inertia(const Eigen::Matrix3d& I_centroid, double m,
+                                const Eigen::Vector3d& c) {
+  return I_centroid + m * (c.squaredNorm() * Eigen::Matrix3d::Identity() - c * c.transpose());
+}
+
+}  // namespace
+
+BulletObjectShape build_object_shape(const ObjectSpec& spec, double margin_m) {
+  BulletObjectShape out;
+  Eigen::Matrix3d I_centroid_O;  // inertia about the uniform-density centroid, O axes
+  Eigen::Vector3d centroid_O = Eigen::Vector3d::Zero();
+  std::unique_ptr<btCollisionShape> primitive;
+  switch (spec.shape) {
+    case ShapeKind::box: {
+      primitive = std::make_unique<btBoxShape>(to_bt(spec.size_m * 0.5));
+      out.volume_m3 = spec.size_m.prod();
+      out.aabb_max_O = spec.size_m * 0.5;
+      break;
+    }
+    case ShapeKind::sphere: {
+      const double r = spec.size_m[0];
+      primitive = std::make_unique<btSphereShape>(r);
+      out.volume_m3 = 4.0 / 3.0 * std::numbers::pi * r * r * r;
+      out.aabb_max_O = Eigen::Vector3d::Constant(r);
+      break;
+    }
+    case ShapeKind::cylinder: {
+      const double r = spec.size_m[0];
+      const double h = spec.size_m[2];
+      primitive = std::make_unique<btCylinderShapeZ>(btVector3(r, r, 0.5 * h));
+      out.volume_m3 = std::numbers::pi * r * r * h;
+      out.aabb_max_O = Eigen::Vector3d(r, r, 0.5 * h);
+      break;
+    }
+    case ShapeKind::mesh:
+      throw InputError("object '" + spec.name + "': mesh shapes are not available yet");
+  }
+  I_centroid_O = primitive_inertia(spec);
+  out.aabb_min_O = -out.aabb_max_O;
+  // A sphere's margin is its radius; every other primitive gets the world's margin.
+  if (spec.shape != ShapeKind::sphere) primitive->setMargin(margin_m);
+  out.children.push_back(std::move(primitive));
+
+  // Principal body frame: centre of mass = centroid + card offset; inertia about it.
+  const Eigen::Vector3d com_O = centroid_O + spec.com_offset_m;
+  const Eigen::Matrix3d I_com_O = shifted_inertia(I_centroid_O, spec.mass_kg, spec.com_offset_m);
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(I_com_O);
+  Eigen::Matrix3d R_O_B = eig.eigenvectors();
+  if (R_O_B.determinant() < 0.0) R_O_B.col(2) *= -1.0;
+  out.principal_inertia_kgm2 = eig.eigenvalues();
+  out.T_O_B.linear() = R_O_B;
+  out.T_O_B.translation() = com_O;
+
+  out.compound = std::make_unique<btCompoundShape>(/*enableDynamicAabbTree=*/false);
+  const btTransform T_B_O = to_bt(out.T_O_B.inverse());
+  for (const auto& child : out.children) out.compound->addChildShape(T_B_O, child.get());
+  out.compound->setMargin(margin_m);
+  return out;
+}
+
+}  // namespace griplab::engine

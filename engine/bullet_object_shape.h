@@ -1,0 +1,33 @@
+#pragma once
+// Internal to engine/: turns an ObjectSpec into a Bullet collision shape with its mass
+// properties. Included only by engine .cpp files (it exposes Bullet types).
+
+#include "engine/object_spec.h"
+
+#include <btBulletDynamicsCommon.h>
+
+#include <Eigen/Geometry>
+
+#include <memory>
+#include <vector>
+
+namespace griplab::engine {
+
+/// A collision shape whose frame is the object's principal body frame B (origin at the
+/// centre of mass, axes along the principal axes of inertia), and how it sits in the
+/// object's own shape frame O (mesh file frame, or the primitive's centre).
+struct BulletObjectShape {
+  std::unique_ptr<btCompoundShape> compound;          ///< children placed in frame B
+  std::vector<std::unique_ptr<btCollisionShape>> children;
+  Eigen::Isometry3d T_O_B = Eigen::Isometry3d::Identity();  ///< body frame in shape frame
+  Eigen::Vector3d principal_inertia_kgm2 = Eigen::Vector3d::Ones();
+  double volume_m3 = 0.0;
+  Eigen::Vector3d aabb_min_O = Eigen::Vector3d::Zero();  ///< bounds of the geometry in O
+  Eigen::Vector3d aabb_max_O = Eigen::Vector3d::Zero();
+};
+
+/// Builds the shape; throws InputError for unusable meshes. `margin_m` is the collision
+/// margin given to every convex child.
+[[nodiscard]] BulletObjectShape build_object_shape(const ObjectSpec& spec, double margin_m);
+
+}  // namespace griplab::engine

@@ -1,0 +1,40 @@
+#include "engine/object_spec.h"
+
+#include "engine/field_check.h"
+
+namespace griplab::engine {
+
+std::vector<std::string> ObjectSpec::validate() const {
+  FieldCheck c("object");
+  c.positive("mass_kg", mass_kg);
+  c.require(mu > 0.0 && mu <= 5.0, "mu", mu, "must be in (0, 5]");
+  c.require(mu_table >= 0.0 && mu_table <= 5.0, "mu_table", mu_table, "must be in [0, 5]");
+  c.require(restitution >= 0.0 && restitution <= 1.0, "restitution", restitution,
+            "must be in [0, 1]");
+  c.positive("slip_tolerance_m", slip_tolerance_m);
+  c.non_negative("damage_threshold_N", damage_threshold_N);
+  if (damage == DamageKind::normal_force) {
+    c.positive("damage_threshold_N", damage_threshold_N);
+  }
+  switch (shape) {
+    case ShapeKind::box:
+      for (int i = 0; i < 3; ++i) c.positive("size_m[" + std::to_string(i) + "]", size_m[i]);
+      break;
+    case ShapeKind::sphere: c.positive("size_m[0] (radius)", size_m[0]); break;
+    case ShapeKind::cylinder:
+      c.positive("size_m[0] (radius)", size_m[0]);
+      c.positive("size_m[2] (height)", size_m[2]);
+      break;
+    case ShapeKind::mesh:
+      c.positive("scale", mesh_scale_to_m);
+      c.require(hull_max_vertices >= 4, "hull_max_vertices", hull_max_vertices, "must be >= 4");
+      break;
+  }
+  for (int i = 0; i < 3; ++i) {
+    c.require(std::isfinite(com_offset_m[i]), "com_offset_m[" + std::to_string(i) + "]",
+              com_offset_m[i], "must be finite");
+  }
+  return std::move(c).problems();
+}
+
+}  // namespace griplab::engine

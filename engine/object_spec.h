@@ -1,0 +1,58 @@
+#pragma once
+// What an object is: geometry, mass, friction, damage model (SPEC §4). Built once from an
+// object card (experiments/object_card.h) or from `--set object.*`, shared by many trials.
+
+#include <Eigen/Core>
+
+#include <array>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace griplab::engine {
+
+enum class ShapeKind {
+  box,       ///< `size_m` = full edge lengths along x, y, z
+  sphere,    ///< `size_m[0]` = radius
+  cylinder,  ///< axis z; `size_m[0]` = radius, `size_m[2]` = height
+  mesh,      ///< `mesh_file`, scaled by `mesh_scale_to_m`
+};
+
+/// How a mesh becomes a collision shape. Primitives ignore it.
+enum class MeshCollision {
+  convex_hull,    ///< one simplified convex hull (fast; fills concavities)
+  decomposition,  ///< approximate convex decomposition (HACD), so pads can touch inner walls
+};
+
+/// Damage criterion of a fragile object (LGC: "visible, permanent deformation").
+enum class DamageKind {
+  none,          ///< never damaged
+  normal_force,  ///< damaged once any pad's normal force exceeds `damage_threshold_N`
+};
+
+struct ObjectSpec {
+  std::string name = "object";
+  ShapeKind shape = ShapeKind::box;
+  Eigen::Vector3d size_m{0.05, 0.05, 0.05};
+  std::filesystem::path mesh_file;
+  double mesh_scale_to_m = 1.0;
+  MeshCollision mesh_collision = MeshCollision::convex_hull;
+  int hull_max_vertices = 64;          ///< per convex hull
+
+  double mass_kg = 0.1;
+  /// Centre of mass relative to the geometric (uniform-density) centroid, in the shape frame.
+  Eigen::Vector3d com_offset_m = Eigen::Vector3d::Zero();
+  double mu = 0.5;                     ///< finger-object (static) friction coefficient, exact
+  double mu_table = 0.5;               ///< object-table friction coefficient, exact
+  double restitution = 0.0;
+
+  DamageKind damage = DamageKind::none;
+  double damage_threshold_N = 0.0;
+  /// Largest slide relative to the hand after lift start that still counts as held.
+  double slip_tolerance_m = 0.005;
+
+  /// Every bad field, as "object.<key> = <value>: <expected>"; empty when valid.
+  [[nodiscard]] std::vector<std::string> validate() const;
+};
+
+}  // namespace griplab::engine

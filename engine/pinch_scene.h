@@ -1,0 +1,112 @@
+#pragma once
+// One trial's physical state: a Bullet world with a table, an object resting on it and a
+// two-finger parallel gripper on a kinematically driven arm (SPEC §1, §3).
+//
+// Spec vs state: everything here changes during the trial; the specs it is built from do not.
+// Bullet stays inside this file's implementation: callers see value structs only.
+//
+// Frames:
+//   W  world, z up, table top at z = 0; the object starts resting with its centroid above
+//      the origin.
+//   H  hand frame (hand_spec.h): origin midway between the pad surfaces.
+//   S  wrist sensor frame: H moved up along z_H to the palm's wrist mount.
+//   P  pad frames (contact_record.h), fixed to each finger. Pad 0 is the left pad (at -x_H,
+//      closing along +x_H), pad 1 the right pad.
+//
+// Fingers are driven one of two ways. `close`/`open`: a velocity motor on the prismatic joint
+// moves the finger at the hand's closing speed, with its force limited to the command (close)
+// or the motor limit (open). `force`: an ideal force source pushes each finger towards the
+// object with exactly the commanded grip. The two actuator reactions on the palm are equal,
+// opposite and on one line, so they cancel and are not applied.
+
+#include "engine/contact_record.h"
+#include "engine/hand_spec.h"
+#include "engine/object_spec.h"
+#include "engine/wrist_load_cell.h"
+#include "engine/world_settings.h"
+
+#include <Eigen/Geometry>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace griplab::engine {
+
+struct SceneSpec {
+  WorldSettings world;
+  ObjectSpec object;
+  HandSpec hand;
+  double object_yaw_rad = 0.0;       ///< initial rotation of the object about world z
+  /// Height of the grasp axis above the table; negative = at the object's centre of mass.
+  double grasp_height_m = -1.0;
+  double hand_clearance_m = 0.01;    ///< initial gap between each pad and the object's bounds
+};
+
+enum class FingerMode { open, close, force };
+
+struct FingerCommand {
+  FingerMode mode = FingerMode::open;
+  double grip_N = 0.0;  ///< force limit while closing; exact force in `force` mode
+};
+
+struct BodyState {
+  Eigen::Isometry3d T_W_B = Eigen::Isometry3d::Identity();  ///< body (centre of mass) pose
+  Eigen::Vector3d v_W = Eigen::Vector3d::Zero();            ///< centre-of-mass velocity [m/s]
+  Eigen::Vector3d w_W = Eigen::Vector3d::Zero();            ///< angular velocity [rad/s]
+};
+
+/// What the scene computed about the object when it was built.
+struct ObjectGeometry {
+  double volume_m3 = 0.0;
+  Eigen::Vector3d half_extent_W = Eigen::Vector3d::Zero();  ///< of the initial world AABB
+  double grasp_height_m = 0.0;       ///< resolved height of the grasp axis above the table
+  double initial_opening_m = 0.0;    ///< resolved initial gap between the pads
+  int collision_parts = 1;           ///< convex pieces of the collision shape
+};
+
+class PinchScene final {
+ public:
+  /// Builds the world. Throws InputError for bad specs or meshes.
+  explicit PinchScene(const SceneSpec& spec);
+  ~PinchScene();
+  PinchScene(const PinchScene&) = delete;
+  PinchScene& operator=(const PinchScene&) = delete;
+
+  /// Pose of the hand frame H that the arm reaches at the end of the next step.
+  void set_hand_target(const Eigen::Isometry3d& T_W_H);
+  void command_fingers(const FingerCommand& command);
+  /// Changes the object's mass (inertia scaled with it), e.g. a cup being filled.
+  void set_object_mass(double mass_kg);
+  /// Advances one fixed step.
+  void step();
+
+  [[nodiscard]] double time_s() const;
+  [[nodiscard]] double time_step_s() const;
+  [[nodiscard]] const ObjectGeometry& object_geometry() const;
+  [[nodiscard]] Eigen::Isometry3d initial_hand_pose_W() const;
+
+  /// Ideal contacts between pad `pad` (0 left, 1 right) and the object, from the last step.
+  /// `out` is cleared and refilled, so a caller that keeps it allocates nothing per step.
+  void pad_contacts(int pad, std::vector<TactileContact>& out) const;
+  /// Ideal, untared wrench of the hand on the arm, sensor frame S, from the last step.
+  [[nodiscard]] Wrench wrist_wrench() const;
+  [[nodiscard]] BodyState object_state() const;
+  /// Actual hand frame pose (from the palm body).
+  [[nodiscard]] Eigen::Isometry3d hand_pose_W() const;
+  /// Gap between the two pad surfaces [m].
+  [[nodiscard]] double finger_opening_m() const;
+  /// Total normal force the table exerts on the object, from the last step [N].
+  [[nodiscard]] double table_normal_force_N() const;
+  /// Empty while the simulation is sound; otherwise why it failed (NaN, explosion, tunnelling).
+  [[nodiscard]] std::string failure() const;
+
+  /// Wall time spent inside Bullet's stepSimulation since construction [s] (for benchmarks).
+  [[nodiscard]] double bullet_wall_s() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace griplab::engine

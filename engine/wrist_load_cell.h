@@ -1,0 +1,33 @@
+#pragma once
+// The 6-axis wrist load cell between the arm and the hand (SPEC §3).
+//
+// Sensor frame S: the hand frame (hand_spec.h) moved up to the wrist, so on a level hand z_S
+// is up. `f_S` is the force the HAND exerts ON THE ARM, expressed in S; `tau_S` the torque
+// about the sensor origin. The cell is tared at the start of a trial (hand in the air, open),
+// so the tared reading is the load the hand has picked up: holding an object of mass m on a
+// level hand at rest reads f_S.z = -m g. `load_N` = -f_S.z is the LGC paper's wrist load.
+
+#include "engine/random.h"
+#include "engine/sensor_spec.h"
+
+#include <Eigen/Core>
+
+namespace griplab::engine {
+
+struct Wrench {
+  Eigen::Vector3d f_S = Eigen::Vector3d::Zero();    ///< force on the arm [N]
+  Eigen::Vector3d tau_S = Eigen::Vector3d::Zero();  ///< torque on the arm about S [N m]
+};
+
+struct WristReading {
+  Wrench wrench;
+  [[nodiscard]] double load_N() const { return -wrench.f_S.z(); }
+};
+
+/// Tared reading: (ideal - tare), then noise, range and resolution of `spec` per component.
+/// One spec applies to all six channels; torque channels use `torque_spec`.
+[[nodiscard]] WristReading measure_wrist(const Wrench& ideal, const Wrench& tare,
+                                         const SensorSpec& force_spec,
+                                         const SensorSpec& torque_spec, Rng& rng);
+
+}  // namespace griplab::engine

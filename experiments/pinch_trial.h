@@ -1,0 +1,67 @@
+#pragma once
+// One closed-loop pinch trial: scene + arm protocol + sensors + grip policy, to an outcome.
+//
+// Composition only: the physics is engine::PinchScene, the decisions are a
+// policies::GripPolicy, and this file wires sensors to the policy at their own rates:
+//   tactile pads  every 1/sensors.tactile.rate_Hz   (sample and hold)
+//   wrist cell    every 1/sensors.wrist.rate_Hz     (tared when the trial starts)
+//   policy        every policy.period_s(), on the latest held readings
+// Metrics come from the ideal (noise-free) state; the policy sees only noisy readings.
+
+#include "engine/pinch_scene.h"
+#include "engine/sensor_spec.h"
+#include "engine/trial_outcome.h"
+#include "experiments/trial_protocol.h"
+#include "policies/grip_force_controller.h"
+#include "policies/grip_policy.h"
+
+#include <Eigen/Core>
+
+#include <cstdint>
+#include <functional>
+#include <string>
+
+namespace griplab::experiments {
+
+struct SensorSuite {
+  engine::SensorSpec wrist_force{.rate_Hz = 100.0};
+  engine::SensorSpec wrist_torque{.rate_Hz = 100.0};
+  engine::SensorSpec tactile{.rate_Hz = 50.0, .range_min = 0.0, .range_max = 1e9};
+
+  [[nodiscard]] std::vector<std::string> validate() const;
+};
+
+/// One row of a trial's time series (`griplab trace`).
+struct TraceSample {
+  double t_s = 0.0;
+  const char* phase = "";
+  Eigen::Vector3d wrist_f_S = Eigen::Vector3d::Zero();    ///< tared, as measured [N]
+  Eigen::Vector3d wrist_tau_S = Eigen::Vector3d::Zero();  ///< tared, as measured [N m]
+  double load_N = 0.0;              ///< measured wrist load along gravity
+  double desired_grip_N = 0.0;      ///< policy output
+  double actuator_N = 0.0;          ///< force the finger actuators apply
+  double pad_normal_N[2] = {0.0, 0.0};       ///< measured
+  Eigen::Vector2d pad_shear_P[2] = {Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero()};
+  double ideal_pad_normal_N[2] = {0.0, 0.0};
+  Eigen::Vector3d object_p_W = Eigen::Vector3d::Zero();
+  Eigen::Vector3d hand_p_W = Eigen::Vector3d::Zero();
+  double slip_mm = 0.0;
+};
+
+using TraceSink = std::function<void(const TraceSample&)>;
+
+struct TrialInputs {
+  engine::SceneSpec scene;
+  TrialProtocol protocol;
+  SensorSuite sensors;
+  std::uint64_t seed = 0;  ///< the trial's own seed: sensor noise draws
+};
+
+/// Runs the trial. `policy` and `controller` are reset first. `trace`, if set, receives one
+/// sample every 1/protocol.trace_rate_Hz. Throws InputError if the scene cannot be built.
+[[nodiscard]] engine::TrialMetrics run_pinch_trial(const TrialInputs& inputs,
+                                                   policies::GripPolicy& policy,
+                                                   policies::GripForceController& controller,
+                                                   const TraceSink& trace = {});
+
+}  // namespace griplab::experiments
