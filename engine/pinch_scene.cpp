@@ -1,6 +1,7 @@
 #include "engine/pinch_scene.h"
 
 #include "engine/bullet_object_shape.h"
+#include "engine/cone_friction_solver.h"
 #include "engine/input_error.h"
 
 #include <btBulletDynamicsCommon.h>
@@ -69,7 +70,7 @@ struct PinchScene::Impl {
   std::unique_ptr<btDefaultCollisionConfiguration> collision_config;
   std::unique_ptr<btCollisionDispatcher> dispatcher;
   std::unique_ptr<btDbvtBroadphase> broadphase;
-  std::unique_ptr<btSequentialImpulseConstraintSolver> solver;
+  std::unique_ptr<ConeFrictionSolver> solver;
   std::unique_ptr<btDiscreteDynamicsWorld> world;
 
   std::vector<std::unique_ptr<btCollisionShape>> shapes;
@@ -124,7 +125,7 @@ struct PinchScene::Impl {
     collision_config = std::make_unique<btDefaultCollisionConfiguration>();
     dispatcher = std::make_unique<btCollisionDispatcher>(collision_config.get());
     broadphase = std::make_unique<btDbvtBroadphase>();
-    solver = std::make_unique<btSequentialImpulseConstraintSolver>();
+    solver = std::make_unique<ConeFrictionSolver>(spec.world.friction_model);
     world = std::make_unique<btDiscreteDynamicsWorld>(dispatcher.get(), broadphase.get(),
                                                       solver.get(), collision_config.get());
     world->setGravity(btVector3(0, 0, spec.world.gravity_z_m_s2));
@@ -132,6 +133,10 @@ struct PinchScene::Impl {
     info.m_numIterations = spec.world.solver_iterations;
     // SPEC §3.2: two friction directions, also at rest.
     info.m_solverMode |= SOLVER_USE_2_FRICTION_DIRECTIONS | SOLVER_USE_WARMSTARTING;
+    // Friction directions from the contact normal alone (btPlaneSpace1), not from the noisy
+    // relative velocity: for a pad whose normal is the hand's x axis they are the hand's y and
+    // z axes, so the box limit is exact for loads along gravity (README, "Friction").
+    info.m_solverMode |= SOLVER_DISABLE_VELOCITY_DEPENDENT_FRICTION_DIRECTION;
     info.m_splitImpulse = spec.world.split_impulse ? 1 : 0;
     // Bullet only splits contacts deeper than this threshold (default -4 cm); at 0 every
     // penetrating contact is corrected by the split pass and not by the measured impulse.

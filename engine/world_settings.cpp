@@ -15,7 +15,6 @@ std::vector<std::string> WorldSettings::validate() const {
   c.require(contact_margin_m > 0.0 && contact_margin_m < 0.01, "contact_margin_m",
             contact_margin_m, "must be in (0, 0.01)");
   c.positive("contact_breaking_threshold_m", contact_breaking_threshold_m);
-  c.non_negative("table_mu", table_mu);
   c.non_negative("linear_sleep_threshold_m_s", linear_sleep_threshold_m_s);
   c.positive("max_speed_m_s", max_speed_m_s);
   return std::move(c).problems();

@@ -2,6 +2,8 @@
 // Settings of the Bullet world shared by every trial (SPEC §3). Built once, never changed
 // during a trial. Every field has its unit in its name or comment and a default.
 
+#include "engine/friction_model.h"
+
 #include <string>
 #include <vector>
 
@@ -10,7 +12,7 @@ namespace griplab::engine {
 struct WorldSettings {
   double time_step_s = 1e-3;          ///< fixed simulation step (1 kHz)
   double gravity_z_m_s2 = -9.81;      ///< world z is up
-  int solver_iterations = 60;         ///< sequential-impulse iterations per step
+  int solver_iterations = 30;         ///< sequential-impulse iterations per step
   /// Split impulse keeps Baumgarte position correction out of the contact impulses that the
   /// sensors read (SPEC §3.4). With it on, every penetrating contact uses the split pass.
   bool split_impulse = true;
@@ -18,7 +20,9 @@ struct WorldSettings {
   double contact_margin_m = 0.0005;   ///< collision margin of every convex shape
   /// Distance under which a pair keeps a contact point (Bullet's contact breaking threshold).
   double contact_breaking_threshold_m = 0.002;
-  double table_mu = 1.0;              ///< table friction; pair coefficient = table_mu * object mu
+  /// Bullet's per-direction box (default) or griplab's Coulomb-cone projection (SPEC §3.2;
+  /// README, "Friction", for what each gets right and wrong).
+  FrictionModel friction_model = FrictionModel::box;
   double linear_sleep_threshold_m_s = 0.0;   ///< 0 disables deactivation: trials never sleep
   /// Bodies faster than this are an explosion: the trial becomes `invalid`.
   double max_speed_m_s = 20.0;
