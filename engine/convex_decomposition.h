@@ -30,7 +30,7 @@ struct DecompositionSettings {
   /// How far a part's surface may lie inside its convex hull (HACD's concavity) [m].
   double max_concavity_m = 0.003;
   /// Upper bound on the vertices of each part's hull.
-  int max_hull_vertices = 32;
+  int max_hull_vertices = 64;
   /// Meshes with more triangles are simplified to this many before HACD; 0 = never.
   int decimated_triangles = 2000;
 

@@ -82,6 +82,10 @@ class SceneCollector {
   }
 
   std::size_t skipped_faces() const { return skipped_faces_; }
+  /// Vertices that are not finite (in the file, or after the transforms), and the first one
+  /// as written in the file.
+  std::size_t non_finite() const { return non_finite_; }
+  const Eigen::Vector3d& first_non_finite() const { return first_non_finite_; }
   TriangleMesh take() { return std::move(mesh_); }
 
  private:
@@ -92,8 +96,10 @@ class SceneCollector {
     auto index = [&](unsigned v) {
       if (index_of[v] == kUnused) {
         const aiVector3D& p = ai_mesh.mVertices[v];
-        const Eigen::Vector4d p_file = mesh_to_file * Eigen::Vector4d(p.x, p.y, p.z, 1.0);
-        index_of[v] = weld(scale_to_m_ * p_file.head<3>());
+        const Eigen::Vector3d p_mesh(p.x, p.y, p.z);
+        const Eigen::Vector3d p_m = scale_to_m_ * (mesh_to_file * p_mesh.homogeneous()).head<3>();
+        if (!p_m.allFinite() && non_finite_++ == 0) first_non_finite_ = p_mesh;
+        index_of[v] = weld(p_m);
       }
       return index_of[v];
     };
@@ -126,9 +132,57 @@ class SceneCollector {
   TriangleMesh mesh_;
   std::map<std::tuple<double, double, double>, std::uint32_t> index_by_position_;
   std::size_t skipped_faces_ = 0;
+  std::size_t non_finite_ = 0;
+  Eigen::Vector3d first_non_finite_ = Eigen::Vector3d::Zero();
 };
 
-const aiScene* read_scene(Assimp::Importer& importer, const std::filesystem::path& file) {
+[[noreturn]] void fail_unreadable(const std::filesystem::path& file,
+                                  const Assimp::Importer& importer) {
+  const std::string format = lower_extension(file).substr(1);
+  fail(file, "cannot be read as " + format + ": assimp says \"" + importer.GetErrorString() +
+                 "\"; expected a valid " + format + " file");
+}
+
+// A face that would crash assimp's post-processing: no indices, or an index out of range.
+// Misparsed files have them, for example a binary PLY whose data starts with a newline byte
+// (assimp issue #5341: everything after the header is shifted by one byte).
+void check_faces(const std::filesystem::path& file, const aiScene& scene) {
+  for (unsigned m = 0; m < scene.mNumMeshes; ++m) {
+    const aiMesh& mesh = *scene.mMeshes[m];
+    for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
+      const aiFace& face = mesh.mFaces[f];
+      const bool in_range = std::all_of(face.mIndices, face.mIndices + face.mNumIndices,
+                                        [&](unsigned i) { return i < mesh.mNumVertices; });
+      if (face.mNumIndices == 0 || !in_range) {
+        const bool ply = lower_extension(file) == ".ply";
+        fail(file, "is malformed: mesh " + std::to_string(m) + ", face " + std::to_string(f) +
+                       " has " + std::to_string(face.mNumIndices) +
+                       " vertex indices, not all below the mesh's " +
+                       std::to_string(mesh.mNumVertices) +
+                       " vertices; expected faces of 3 or more valid indices" +
+                       (ply ? " (assimp 5.2 misreads a binary PLY whose data starts with a "
+                              "newline byte, assimp issue #5341; an ASCII PLY avoids it)"
+                            : ""));
+      }
+    }
+  }
+}
+
+std::size_t count_faces(const aiScene& scene) {
+  std::size_t faces = 0;
+  for (unsigned m = 0; m < scene.mNumMeshes; ++m) faces += scene.mMeshes[m]->mNumFaces;
+  return faces;
+}
+
+// Reads the file, checks its faces, then validates, triangulates and welds it.
+const aiScene& read_scene(Assimp::Importer& importer, const std::filesystem::path& file) {
+  const aiScene* scene = importer.ReadFile(file.string(), 0);
+  if (scene == nullptr || scene->mRootNode == nullptr) fail_unreadable(file, importer);
+  check_faces(file, *scene);
+  if (count_faces(*scene) == 0) {
+    fail(file, "has no triangles (" + std::to_string(scene->mNumMeshes) +
+                   " mesh(es) without faces); expected a surface made of triangles");
+  }
   // Only positions matter: dropping normals, UVs and colours lets JoinIdenticalVertices weld
   // by position (STL, for instance, gives every corner one normal per facet).
   importer.SetPropertyInteger(AI_CONFIG_PP_RVC_FLAGS,
@@ -137,30 +191,34 @@ const aiScene* read_scene(Assimp::Importer& importer, const std::filesystem::pat
                                   aiComponent_BONEWEIGHTS | aiComponent_ANIMATIONS |
                                   aiComponent_TEXTURES | aiComponent_LIGHTS |
                                   aiComponent_CAMERAS | aiComponent_MATERIALS);
-  importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
-  return importer.ReadFile(file.string(), aiProcess_RemoveComponent | aiProcess_Triangulate |
-                                              aiProcess_JoinIdenticalVertices);
+  scene = importer.ApplyPostProcessing(aiProcess_ValidateDataStructure |
+                                       aiProcess_RemoveComponent | aiProcess_Triangulate |
+                                       aiProcess_JoinIdenticalVertices);
+  if (scene == nullptr || scene->mRootNode == nullptr) fail_unreadable(file, importer);
+  return *scene;
 }
 
-void check_finite(const std::filesystem::path& file, const TriangleMesh& mesh) {
-  for (std::size_t v = 0; v < mesh.vertices_m.size(); ++v) {
-    if (!mesh.vertices_m[v].allFinite()) {
-      fail(file, "vertex " + std::to_string(v) + " is not finite: " +
-                     format_vector(mesh.vertices_m[v]) + " m; expected finite coordinates");
-    }
-  }
-}
+// The unit a file is most likely written in, given that its largest side should be an
+// object's size: of the common units that bring it into range, the one closest (in ratio)
+// to the middle of the accepted range. Empty name if none does.
+struct UnitGuess {
+  const char* name = nullptr;
+  double scale_to_m = 0.0;
+};
 
-// The power of ten times `scale_to_m` closest to it that brings `largest_m` into range.
-double suggest_scale(double scale_to_m, double largest_m, const MeshImportOptions& options) {
-  double best = 0.0;
-  for (int k = 1; k <= 12 && best == 0.0; ++k) {
-    for (double factor : {std::pow(10.0, -k), std::pow(10.0, k)}) {
-      const double side_m = largest_m * factor;
-      if (side_m >= options.min_extent_m && side_m <= options.max_extent_m) {
-        best = scale_to_m * factor;
-        break;
-      }
+UnitGuess guess_unit(double largest_file_units, const MeshImportOptions& options) {
+  constexpr std::array<std::pair<const char*, double>, 4> kUnits = {
+      {{"metres", 1.0}, {"centimetres", 0.01}, {"millimetres", 0.001}, {"inches", 0.0254}}};
+  const double typical_m = std::sqrt(options.min_extent_m * options.max_extent_m);
+  UnitGuess best;
+  double best_distance = std::numeric_limits<double>::infinity();
+  for (const auto& [name, scale] : kUnits) {
+    const double side_m = largest_file_units * scale;
+    const double distance = std::abs(std::log(side_m / typical_m));
+    if (side_m >= options.min_extent_m && side_m <= options.max_extent_m &&
+        distance < best_distance) {
+      best = {name, scale};
+      best_distance = distance;
     }
   }
   return best;
@@ -176,9 +234,11 @@ void check_extent(const std::filesystem::path& file, const TriangleMesh& mesh,
       << " m after scale_to_m = " << options.scale_to_m << " (largest side " << largest_m
       << " m); expected the largest side between " << options.min_extent_m << " m and "
       << options.max_extent_m << " m. Is the scale wrong?";
-  if (const double hint = suggest_scale(options.scale_to_m, largest_m, options); hint > 0.0) {
-    out << " (scale_to_m = " << hint << " would make it " << largest_m * hint / options.scale_to_m
-        << " m)";
+  const UnitGuess guess = guess_unit(largest_m / options.scale_to_m, options);
+  if (guess.name != nullptr && guess.scale_to_m != options.scale_to_m) {
+    out << " If the file is in " << guess.name << ", scale_to_m = " << guess.scale_to_m
+        << " makes the largest side " << largest_m / options.scale_to_m * guess.scale_to_m
+        << " m.";
   }
   fail(file, out.str());
 }
@@ -203,9 +263,10 @@ void check_degenerate(const std::filesystem::path& file, const TriangleMesh& mes
   const auto& t = mesh.triangles[first];
   fail(file, std::to_string(count) + " degenerate (zero-area) triangle(s) of " +
                  std::to_string(mesh.triangles.size()) + ", the first is triangle " +
-                 std::to_string(first) + " (vertices " + std::to_string(t[0]) + ", " +
-                 std::to_string(t[1]) + ", " + std::to_string(t[2]) +
-                 " after welding); expected every triangle to have a positive area");
+                 std::to_string(first) + " with corners " + format_vector(mesh.vertices_m[t[0]]) +
+                 ", " + format_vector(mesh.vertices_m[t[1]]) + ", " +
+                 format_vector(mesh.vertices_m[t[2]]) +
+                 " m; expected every triangle to have a positive area");
 }
 
 void check_closed(const std::filesystem::path& file, TriangleMesh& mesh) {
@@ -295,23 +356,23 @@ TriangleMesh load_mesh(const std::filesystem::path& file, const MeshImportOption
   }
 
   Assimp::Importer importer;
-  const aiScene* scene = read_scene(importer, file);
-  if (scene == nullptr || scene->mRootNode == nullptr) {
-    fail(file, std::string("cannot be read as ") + ext.substr(1) + ": assimp says \"" +
-                   importer.GetErrorString() + "\"; expected a valid " + ext.substr(1) +
-                   " file");
-  }
+  importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
+  const aiScene& scene = read_scene(importer, file);
 
   SceneCollector collector(options.scale_to_m);
-  collector.collect(*scene, *scene->mRootNode, Eigen::Matrix4d::Identity());
+  collector.collect(scene, *scene.mRootNode, Eigen::Matrix4d::Identity());
   const std::size_t skipped = collector.skipped_faces();
   TriangleMesh mesh = collector.take();
   if (mesh.triangles.empty()) {
-    fail(file, "has no triangles (" + std::to_string(scene->mNumMeshes) + " mesh(es), " +
+    fail(file, "has no triangles (" + std::to_string(scene.mNumMeshes) + " mesh(es), " +
                    std::to_string(skipped) +
                    " point/line primitive(s)); expected a surface made of triangles");
   }
-  check_finite(file, mesh);
+  if (collector.non_finite() > 0) {
+    fail(file, std::to_string(collector.non_finite()) + " vertex(es) are not finite, the first is " +
+                   format_vector(collector.first_non_finite()) +
+                   " in file units; expected finite coordinates");
+  }
   check_extent(file, mesh, options);
   check_degenerate(file, mesh);
   if (options.require_closed) check_closed(file, mesh);

@@ -329,11 +329,32 @@ struct PinchScene::Impl {
           joint->enableMotor(0, false);
           const Eigen::Vector3d closing_W =
               hand_pose().linear() * R_H_P(pad).col(2);
-          fingers[pad]->applyCentralForce(to_bt(Eigen::Vector3d(grip * closing_W)));
+          // Both fingers are geared together in a real parallel gripper; here a stiff
+          // centring spring on the fingers' mean position stands in for the gearing, so
+          // round-off in the two equal forces cannot walk the grasp sideways. It pushes the
+          // two fingers the same way along x_H, so it changes no pad's force at rest.
+          const Eigen::Vector3d centring_W = hand_pose().linear() * Eigen::Vector3d::UnitX() *
+                                            finger_centring_force_N();
+          fingers[pad]->applyCentralForce(to_bt(Eigen::Vector3d(grip * closing_W + centring_W)));
           break;
         }
       }
     }
+  }
+
+  /// Force of the centring spring on each finger, along x_H [N].
+  double finger_centring_force_N() const {
+    constexpr double kStiffness_N_per_m = 500.0;
+    constexpr double kDamping_N_s_per_m = 5.0;
+    const Eigen::Isometry3d T_H_W = hand_pose().inverse();
+    double centre_m = 0.0;
+    double centre_m_s = 0.0;
+    for (const btRigidBody* f : fingers) {
+      centre_m += 0.5 * (T_H_W * to_eigen(f->getCenterOfMassPosition())).x();
+      centre_m_s += 0.5 * (T_H_W.linear() * to_eigen(f->getLinearVelocity() -
+                                                      palm->getLinearVelocity())).x();
+    }
+    return -kStiffness_N_per_m * centre_m - kDamping_N_s_per_m * centre_m_s;
   }
 
   Eigen::Isometry3d hand_pose() const {
@@ -402,12 +423,17 @@ struct PinchScene::Impl {
   }
 
   Wrench wrist_wrench() const {
-    // Feedback of body B (the arm): the force and torque the hand exerts on the arm, world
-    // axes, torque about the arm body's origin = sensor origin.
+    // From the feedback of body A (the palm: Bullet leaves the kinematic arm's angular terms
+    // unset): the arm pushes the palm with f_A and torque tau_A about the palm's centre of
+    // mass, so the hand pushes the arm with -f_A and, about the sensor origin S,
+    // -(tau_A + (c_palm - p_S) x f_A).
     const Eigen::Isometry3d T_W_S = to_eigen(arm->getWorldTransform());
+    const Eigen::Vector3d f_A = to_eigen(wrist_feedback.m_appliedForceBodyA);
+    const Eigen::Vector3d tau_A = to_eigen(wrist_feedback.m_appliedTorqueBodyA);
+    const Eigen::Vector3d r = to_eigen(palm->getCenterOfMassPosition()) - T_W_S.translation();
     Wrench w;
-    w.f_S = T_W_S.linear().transpose() * to_eigen(wrist_feedback.m_appliedForceBodyB);
-    w.tau_S = T_W_S.linear().transpose() * to_eigen(wrist_feedback.m_appliedTorqueBodyB);
+    w.f_S = -(T_W_S.linear().transpose() * f_A);
+    w.tau_S = -(T_W_S.linear().transpose() * (tau_A + r.cross(f_A)));
     return w;
   }
 

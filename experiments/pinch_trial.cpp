@@ -132,7 +132,8 @@ engine::TrialMetrics run_pinch_trial(const TrialInputs& in, policies::GripPolicy
     }
     if (k % wrist_every == 0) {
       const engine::Wrench ideal = scene.wrist_wrench();
-      if (k == 0) tare = ideal;
+      // Tared on the hand hanging open in the air, at every sample until the fingers close.
+      if (phase == Phase::settle) tare = ideal;
       wrist = engine::measure_wrist(ideal, tare, in.sensors.wrist_force, in.sensors.wrist_torque,
                                     rng);
     }

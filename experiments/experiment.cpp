@@ -1,0 +1,328 @@
+#include "experiments/experiment.h"
+
+#include "engine/input_error.h"
+#include "engine/random.h"
+#include "experiments/number_format.h"
+#include "policies/policy_registry.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <set>
+#include <sstream>
+
+namespace griplab::experiments {
+namespace {
+
+constexpr std::uint64_t kDrawStream = 0x5EED0F0B1EC75ULL;
+
+std::size_t edit_distance(std::string_view a, std::string_view b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diag = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] != b[j - 1] ? 1u : 0u)});
+      diag = up;
+    }
+  }
+  return row[b.size()];
+}
+
+/// Collects every key of visit_trial_fields with its current value as text.
+struct KeyLister {
+  std::vector<std::pair<std::string, std::string>> keys;
+  void operator()(const std::string& k, double& x) { keys.emplace_back(k, format_number(x)); }
+  void operator()(const std::string& k, int& x) { keys.emplace_back(k, std::to_string(x)); }
+  void operator()(const std::string& k, bool& x) { keys.emplace_back(k, x ? "true" : "false"); }
+  void operator()(const std::string& k, std::string& x) { keys.emplace_back(k, "\"" + x + "\""); }
+  void operator()(const std::string& k, std::filesystem::path& x) {
+    keys.emplace_back(k, "\"" + x.string() + "\"");
+  }
+  void operator()(const std::string& k, Eigen::Vector3d& x) {
+    keys.emplace_back(k, "[" + format_number(x[0]) + ", " + format_number(x[1]) + ", " +
+                             format_number(x[2]) + "]");
+  }
+  template <class E, class... P>
+  void choice(const std::string& k, E& x, std::initializer_list<std::pair<const char*, E>> opts) {
+    std::string text;
+    for (const auto& [name, value] : opts) {
+      if (value == x) text = std::string("\"") + name + "\"";
+    }
+    keys.emplace_back(k, text);
+  }
+};
+
+/// Reads typed values from a flat config, remembering which keys it consumed.
+class ConfigReader {
+ public:
+  explicit ConfigReader(const FlatConfig& cfg) : cfg_(cfg) {}
+
+  void operator()(const std::string& k, double& x) {
+    if (const ConfigValue* v = find(k)) x = number(k, *v);
+  }
+  void operator()(const std::string& k, int& x) {
+    if (const ConfigValue* v = find(k)) {
+      const double d = number(k, *v);
+      if (d != std::floor(d) || std::abs(d) > 1e9) bad(k, *v, "an integer");
+      x = static_cast<int>(d);
+    }
+  }
+  void operator()(const std::string& k, bool& x) {
+    if (const ConfigValue* v = find(k)) {
+      if (!std::holds_alternative<bool>(v->value)) bad(k, *v, "true or false");
+      x = std::get<bool>(v->value);
+    }
+  }
+  void operator()(const std::string& k, std::string& x) {
+    if (const ConfigValue* v = find(k)) x = text(k, *v);
+  }
+  void operator()(const std::string& k, std::filesystem::path& x) {
+    if (const ConfigValue* v = find(k)) x = text(k, *v);
+  }
+  void operator()(const std::string& k, Eigen::Vector3d& x) {
+    if (const ConfigValue* v = find(k)) {
+      const auto* list = std::get_if<std::vector<double>>(&v->value);
+      if (!list || list->size() != 3) bad(k, *v, "a list of three numbers [x, y, z]");
+      x = Eigen::Vector3d((*list)[0], (*list)[1], (*list)[2]);
+    }
+  }
+  template <class E>
+  void choice(const std::string& k, E& x, std::initializer_list<std::pair<const char*, E>> opts) {
+    const ConfigValue* v = find(k);
+    if (!v) return;
+    const std::string t = text(k, *v);
+    std::string names;
+    for (const auto& [name, value] : opts) {
+      if (t == name) {
+        x = value;
+        return;
+      }
+      names += (names.empty() ? "" : ", ") + std::string(name);
+    }
+    bad(k, *v, "one of " + names);
+  }
+
+  [[nodiscard]] const std::set<std::string>& used() const { return used_; }
+
+ private:
+  const ConfigValue* find(const std::string& k) {
+    const auto it = cfg_.find(k);
+    if (it == cfg_.end()) return nullptr;
+    used_.insert(k);
+    return &it->second;
+  }
+  [[noreturn]] static void bad(const std::string& k, const ConfigValue& v, const std::string& want) {
+    throw InputError(v.origin + ": " + k + " = " + v.to_text() + ": expected " + want);
+  }
+  static double number(const std::string& k, const ConfigValue& v) {
+    if (!v.is_number()) bad(k, v, "a number");
+    return std::get<double>(v.value);
+  }
+  static std::string text(const std::string& k, const ConfigValue& v) {
+    if (!v.is_text()) bad(k, v, "text");
+    return std::get<std::string>(v.value);
+  }
+
+  const FlatConfig& cfg_;
+  std::set<std::string> used_;
+};
+
+std::string join(const std::vector<std::string>& parts, const char* sep) {
+  std::string out;
+  for (std::size_t i = 0; i < parts.size(); ++i) out += (i ? sep : "") + parts[i];
+  return out;
+}
+
+/// Throws for a key nobody reads, naming the close matches.
+[[noreturn]] void unknown_key(const std::string& key, const ConfigValue& v,
+                              const std::vector<std::string>& known) {
+  std::vector<std::pair<std::size_t, std::string>> ranked;
+  for (const std::string& k : known) ranked.emplace_back(edit_distance(key, k), k);
+  std::sort(ranked.begin(), ranked.end());
+  std::vector<std::string> close;
+  for (std::size_t i = 0; i < ranked.size() && close.size() < 3; ++i) {
+    if (ranked[i].first <= std::max<std::size_t>(3, key.size() / 3)) close.push_back(ranked[i].second);
+  }
+  throw InputError(v.origin + ": unknown key '" + key + "'" +
+                   (close.empty() ? std::string(" (see `griplab list keys`)")
+                                  : "; did you mean " + join(close, ", ") + "?"));
+}
+
+std::filesystem::path card_path(const std::string& name) {
+  return griplab_home() / "assets" / "objects" / (name + ".toml");
+}
+
+double draw(const RandomDraw& d, const FlatConfig& cfg, engine::Rng& rng, ConfigValue& out) {
+  out.origin = d.origin;
+  switch (d.kind) {
+    case DistributionKind::relative: {
+      const auto it = cfg.find(d.key);
+      if (it == cfg.end() || !it->second.is_number()) {
+        throw InputError(d.origin + ": " + d.key +
+                         ": a relative draw needs a nominal number (from the card or file)");
+      }
+      const double nominal = std::get<double>(it->second.value);
+      return nominal * rng.uniform(1.0 - d.a, 1.0 + d.a);
+    }
+    case DistributionKind::uniform: return rng.uniform(d.a, d.b);
+    case DistributionKind::log_uniform:
+      return std::exp(rng.uniform(std::log(d.a), std::log(d.b)));
+    case DistributionKind::normal: return std::clamp(rng.normal(d.a, d.b), d.min, d.max);
+    case DistributionKind::choice: break;
+  }
+  const auto i = static_cast<std::size_t>(rng.uniform01() * static_cast<double>(d.choices.size()));
+  out = d.choices[std::min(i, d.choices.size() - 1)];
+  return 0.0;
+}
+
+ParameterValue parameter_of(const std::string& key, const ConfigValue& v) {
+  ParameterValue p;
+  p.key = key;
+  if (v.is_number()) {
+    p.number = std::get<double>(v.value);
+  } else {
+    p.is_text = true;
+    p.text = v.is_text() ? std::get<std::string>(v.value) : v.to_text();
+  }
+  return p;
+}
+
+}  // namespace
+
+std::vector<std::pair<std::string, std::string>> list_trial_keys() {
+  TrialSettings defaults;
+  KeyLister lister;
+  visit_trial_fields(lister, defaults);
+  return lister.keys;
+}
+
+Experiment::Experiment(ExperimentFile file) : file_(std::move(file)) {
+  if (file_.trial_count() == 0) throw InputError(file_.path.string() + ": the experiment has no trials");
+  for (const SweepAxis& a : file_.sweep) {
+    swept_keys_.push_back(a.key);
+    parameter_keys_.push_back(a.key);
+  }
+  for (const RandomDraw& d : file_.random) {
+    if (std::find(parameter_keys_.begin(), parameter_keys_.end(), d.key) == parameter_keys_.end()) {
+      parameter_keys_.push_back(d.key);
+    }
+  }
+  // Resolve the first trial of every group: every key, type and range is checked up front.
+  for (std::uint64_t g = 0; g < file_.group_count(); ++g) {
+    (void)resolve(g * file_.trials_per_group);
+  }
+}
+
+ResolvedTrial Experiment::resolve(std::uint64_t trial) const {
+  ResolvedTrial r;
+  r.group = trial / file_.trials_per_group;
+  const std::uint64_t seed = engine::trial_seed(file_.seed, trial);
+  r.inputs.seed = seed;
+
+  FlatConfig cfg = file_.fixed;
+  std::uint64_t rest = r.group;
+  for (std::size_t i = file_.sweep.size(); i-- > 0;) {
+    const SweepAxis& axis = file_.sweep[i];
+    cfg[axis.key] = axis.values[rest % axis.values.size()];
+    rest /= axis.values.size();
+  }
+  // The object card fills what the file, the grid and --set left open.
+  if (const auto it = cfg.find("object.card"); it != cfg.end() && it->second.is_text()) {
+    const std::string card = std::get<std::string>(it->second.value);
+    const std::filesystem::path path = card_path(card);
+    if (!std::filesystem::is_regular_file(path)) {
+      throw InputError(it->second.origin + ": object.card = \"" + card + "\": no card " +
+                       path.string() + " (see `griplab list objects`)");
+    }
+    for (auto& [k, v] : load_flat_toml(path, "object.")) cfg.emplace(k, v);
+    cfg.emplace("object.name", ConfigValue{card, path.string()});
+  }
+  engine::Rng draws(engine::splitmix64(seed ^ kDrawStream));
+  for (const RandomDraw& d : file_.random) {
+    ConfigValue v;
+    const double x = draw(d, cfg, draws, v);
+    if (d.kind != DistributionKind::choice) v.value = x;
+    cfg[d.key] = v;
+  }
+
+  TrialSettings t;
+  ConfigReader reader(cfg);
+  visit_trial_fields(reader, t);
+  std::vector<std::string> known;
+  for (const auto& [k, unused] : list_trial_keys()) known.push_back(k);
+  for (const auto& [key, value] : cfg) {
+    if (reader.used().count(key)) continue;
+    if (key.starts_with("policy.")) {
+      if (!value.is_number()) {
+        throw InputError(value.origin + ": " + key + " = " + value.to_text() + ": expected a number");
+      }
+      r.policy_params[key.substr(7)] = std::get<double>(value.value);
+    } else if (key.starts_with("force_controller.")) {
+      if (!value.is_number()) {
+        throw InputError(value.origin + ": " + key + " = " + value.to_text() + ": expected a number");
+      }
+      r.controller_params[key.substr(17)] = std::get<double>(value.value);
+    } else {
+      unknown_key(key, value, known);
+    }
+  }
+  if (t.scene.object.shape != engine::ShapeKind::mesh && cfg.count("object.mesh")) {
+    t.scene.object.shape = engine::ShapeKind::mesh;
+  }
+  if (t.grip.coulomb_factor > 0.0) {
+    const double g = -t.scene.world.gravity_z_m_s2;
+    r.policy_params["grip_N"] =
+        t.grip.coulomb_factor * t.scene.object.mass_kg * g / (2.0 * t.scene.object.mu);
+  }
+  std::vector<std::string> problems = t.scene.object.validate();
+  for (auto& p : t.scene.world.validate()) problems.push_back(p);
+  for (auto& p : t.scene.hand.validate()) problems.push_back(p);
+  for (auto& p : t.protocol.validate()) problems.push_back(p);
+  for (auto& p : t.sensors.validate()) problems.push_back(p);
+  if (!problems.empty()) throw InputError(file_.path.string() + ": " + join(problems, "; "));
+  try {
+    // The registries check names, keys and ranges of the policy and controller parameters.
+    (void)policies::make_policy(t.policy, r.policy_params);
+    (void)policies::make_force_controller(t.force_controller, r.controller_params);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(file_.path.string() + ": " + e.what());
+  }
+
+  r.inputs.scene = t.scene;
+  r.inputs.protocol = t.protocol;
+  r.inputs.sensors = t.sensors;
+  r.object_name = t.scene.object.name;
+  r.policy_name = t.policy;
+  r.controller_name = t.force_controller;
+  for (const std::string& key : parameter_keys_) r.parameters.push_back(parameter_of(key, cfg.at(key)));
+  return r;
+}
+
+TrialRow Experiment::run(std::uint64_t trial) const { return run_traced(trial, {}); }
+
+TrialRow Experiment::run_traced(std::uint64_t trial, const TraceSink& trace) const {
+  const auto start = std::chrono::steady_clock::now();
+  ResolvedTrial r = resolve(trial);
+  TrialRow row;
+  row.trial = trial;
+  row.group = r.group;
+  row.seed = r.inputs.seed;
+  row.object = r.object_name;
+  row.policy = r.policy_name;
+  row.parameters = r.parameters;
+  auto policy = policies::make_policy(r.policy_name, r.policy_params);
+  auto controller = policies::make_force_controller(r.controller_name, r.controller_params);
+  try {
+    row.metrics = run_pinch_trial(r.inputs, *policy, *controller, trace);
+  } catch (const InputError& e) {
+    row.metrics.invalid_reason = e.what();
+  }
+  row.outcome = engine::classify(row.metrics);
+  row.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return row;
+}
+
+}  // namespace griplab::experiments

@@ -1,0 +1,59 @@
+#pragma once
+// An experiment file turned into an indexed list of trials (experiments/trial_source.h).
+//
+// Trial t: group g = t / trials_per_group picks the grid point; the trial's seed is
+// engine::trial_seed(master seed, t); its random draws use Rng(splitmix64(seed ^ kDrawStream))
+// and its sensor noise Rng(seed), so adding a random parameter does not change the noise.
+// Values are resolved in this order, later winning: object card < fixed file values and
+// --set < grid point < random draws.
+
+#include "experiments/experiment_file.h"
+#include "experiments/pinch_trial.h"
+#include "experiments/trial_fields.h"
+#include "experiments/trial_source.h"
+#include "policies/param_fields.h"
+
+#include <string>
+#include <vector>
+
+namespace griplab::experiments {
+
+/// Everything needed to run one trial, typed.
+struct ResolvedTrial {
+  TrialInputs inputs;
+  std::string object_name;
+  std::string policy_name;
+  policies::ParamValues policy_params;
+  std::string controller_name;
+  policies::ParamValues controller_params;
+  std::vector<ParameterValue> parameters;  ///< the swept and random values of this trial
+  std::uint64_t group = 0;
+};
+
+/// Every valid dotted key with its default value as text (for `griplab list keys`).
+[[nodiscard]] std::vector<std::pair<std::string, std::string>> list_trial_keys();
+
+class Experiment final : public TrialSource {
+ public:
+  /// Checks every group's resolved settings (no world is built). Throws InputError.
+  explicit Experiment(ExperimentFile file);
+
+  [[nodiscard]] std::string name() const override { return file_.name; }
+  [[nodiscard]] std::uint64_t trial_count() const override { return file_.trial_count(); }
+  [[nodiscard]] std::uint64_t master_seed() const override { return file_.seed; }
+  [[nodiscard]] std::vector<std::string> parameter_keys() const override { return parameter_keys_; }
+  [[nodiscard]] std::vector<std::string> swept_keys() const override { return swept_keys_; }
+  [[nodiscard]] TrialRow run(std::uint64_t trial) const override;
+
+  /// Runs one trial and streams its time series to `trace`.
+  [[nodiscard]] TrialRow run_traced(std::uint64_t trial, const TraceSink& trace) const;
+  [[nodiscard]] ResolvedTrial resolve(std::uint64_t trial) const;
+  [[nodiscard]] const ExperimentFile& file() const { return file_; }
+
+ private:
+  ExperimentFile file_;
+  std::vector<std::string> parameter_keys_;
+  std::vector<std::string> swept_keys_;
+};
+
+}  // namespace griplab::experiments

@@ -1,0 +1,295 @@
+#include "experiments/experiment_file.h"
+
+#include "engine/input_error.h"
+#include "experiments/number_format.h"
+
+#include <toml++/toml.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+namespace griplab::experiments {
+namespace {
+
+std::string where(const std::filesystem::path& file, const toml::node& node) {
+  std::ostringstream os;
+  os << file.string() << ":" << node.source().begin.line;
+  return os.str();
+}
+
+[[noreturn]] void fail(const std::string& origin, const std::string& key, const std::string& what) {
+  throw InputError(origin + ": " + key + ": " + what);
+}
+
+ConfigValue leaf_value(const std::filesystem::path& file, const std::string& key,
+                       const toml::node& node) {
+  ConfigValue v;
+  v.origin = where(file, node);
+  if (const auto* d = node.as_floating_point()) {
+    v.value = d->get();
+  } else if (const auto* i = node.as_integer()) {
+    v.value = static_cast<double>(i->get());
+  } else if (const auto* b = node.as_boolean()) {
+    v.value = b->get();
+  } else if (const auto* s = node.as_string()) {
+    v.value = s->get();
+  } else if (const auto* a = node.as_array()) {
+    std::vector<double> list;
+    for (const toml::node& item : *a) {
+      const auto x = item.value<double>();
+      if (!x) fail(v.origin, key, "expected a list of numbers");
+      list.push_back(*x);
+    }
+    v.value = list;
+  } else {
+    fail(v.origin, key, "expected a number, boolean, text or list of numbers");
+  }
+  return v;
+}
+
+/// Flattens `table` into `out` with `prefix`; mesh paths become absolute.
+void flatten(const std::filesystem::path& file, const toml::table& table, const std::string& prefix,
+             FlatConfig& out) {
+  for (const auto& [k, node] : table) {
+    const std::string key = prefix + std::string(k.str());
+    if (const auto* sub = node.as_table()) {
+      flatten(file, *sub, key + ".", out);
+      continue;
+    }
+    ConfigValue v = leaf_value(file, key, node);
+    if (key.ends_with(".mesh") && v.is_text()) {
+      std::filesystem::path p = std::get<std::string>(v.value);
+      if (p.is_relative()) p = file.parent_path() / p;
+      v.value = p.lexically_normal().string();
+    }
+    out[key] = std::move(v);
+  }
+}
+
+toml::table parse_toml(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path.string() + ": cannot open the file");
+  try {
+    return toml::parse(in, path.string());
+  } catch (const toml::parse_error& e) {
+    std::ostringstream os;
+    os << path.string() << ":" << e.source().begin.line << ": malformed TOML: " << e.description();
+    throw InputError(os.str());
+  }
+}
+
+std::vector<ConfigValue> axis_values(const std::filesystem::path& file, const std::string& key,
+                                     const toml::node& node) {
+  std::vector<ConfigValue> values;
+  const std::string origin = where(file, node);
+  if (const auto* a = node.as_array()) {
+    for (const toml::node& item : *a) values.push_back(leaf_value(file, key, item));
+  } else if (const auto* t = node.as_table()) {
+    const auto start = (*t)["start"].value<double>();
+    const auto stop = (*t)["stop"].value<double>();
+    const auto step = (*t)["step"].value<double>();
+    if (!start || !stop || !step) fail(origin, key, "a range needs numbers start, stop and step");
+    if (!(*step > 0.0) || *stop < *start) {
+      fail(origin, key, "a range needs step > 0 and stop >= start");
+    }
+    // Values start + i step, rounded to 12 significant digits so 0.1 + 0.2 reads as 0.3.
+    const auto n = static_cast<long>(std::floor((*stop - *start) / *step + 1e-9));
+    for (long i = 0; i <= n; ++i) {
+      ConfigValue v;
+      v.origin = origin;
+      const double x = *start + static_cast<double>(i) * *step;
+      char buf[32];
+      std::snprintf(buf, sizeof buf, "%.12g", x);
+      v.value = std::strtod(buf, nullptr);
+      values.push_back(v);
+    }
+  } else {
+    fail(origin, key, "a sweep axis is a list [a, b, ...] or a range {start, stop, step}");
+  }
+  if (values.empty()) fail(origin, key, "a sweep axis needs at least one value");
+  return values;
+}
+
+bool is_distribution(const toml::table& t) {
+  for (const char* k : {"relative", "uniform", "normal", "log_uniform", "choice"}) {
+    if (t.contains(k)) return true;
+  }
+  return false;
+}
+
+RandomDraw parse_draw(const std::filesystem::path& file, const std::string& key,
+                      const toml::table& t) {
+  RandomDraw d;
+  d.key = key;
+  d.origin = where(file, t);
+  const auto pair = [&](const char* name, double& lo, double& hi) {
+    const toml::array* a = t[name].as_array();
+    if (!a || a->size() != 2 || !(*a)[0].value<double>() || !(*a)[1].value<double>()) {
+      fail(d.origin, key, std::string(name) + " needs two numbers [a, b]");
+    }
+    lo = *(*a)[0].value<double>();
+    hi = *(*a)[1].value<double>();
+  };
+  if (t.contains("relative")) {
+    d.kind = DistributionKind::relative;
+    const auto r = t["relative"].value<double>();
+    if (!r || !(*r >= 0.0 && *r < 1.0)) fail(d.origin, key, "relative needs a number in [0, 1)");
+    d.a = *r;
+  } else if (t.contains("uniform")) {
+    d.kind = DistributionKind::uniform;
+    pair("uniform", d.a, d.b);
+    if (!(d.b >= d.a)) fail(d.origin, key, "uniform needs lo <= hi");
+  } else if (t.contains("log_uniform")) {
+    d.kind = DistributionKind::log_uniform;
+    pair("log_uniform", d.a, d.b);
+    if (!(d.a > 0.0 && d.b >= d.a)) fail(d.origin, key, "log_uniform needs 0 < lo <= hi");
+  } else if (t.contains("normal")) {
+    d.kind = DistributionKind::normal;
+    pair("normal", d.a, d.b);
+    if (!(d.b >= 0.0)) fail(d.origin, key, "normal needs std >= 0");
+    d.min = t["min"].value<double>().value_or(d.min);
+    d.max = t["max"].value<double>().value_or(d.max);
+    if (!(d.max >= d.min)) fail(d.origin, key, "normal needs min <= max");
+  } else {
+    d.kind = DistributionKind::choice;
+    const toml::array* a = t["choice"].as_array();
+    if (!a || a->empty()) fail(d.origin, key, "choice needs a non-empty list");
+    for (const toml::node& item : *a) d.choices.push_back(leaf_value(file, key, item));
+  }
+  return d;
+}
+
+void collect_random(const std::filesystem::path& file, const toml::table& table,
+                    const std::string& prefix, std::vector<RandomDraw>& out) {
+  for (const auto& [k, node] : table) {
+    const std::string key = prefix + std::string(k.str());
+    const toml::table* t = node.as_table();
+    if (!t) fail(where(file, node), key, "a random draw is a table such as { relative = 0.05 }");
+    if (is_distribution(*t)) {
+      out.push_back(parse_draw(file, key, *t));
+    } else {
+      collect_random(file, *t, key + ".", out);
+    }
+  }
+}
+
+void collect_sweep(const std::filesystem::path& file, const toml::table& table,
+                   const std::string& prefix, std::vector<SweepAxis>& out) {
+  for (const auto& [k, node] : table) {
+    const std::string key = prefix + std::string(k.str());
+    const toml::table* t = node.as_table();
+    if (t && !t->contains("start")) {
+      collect_sweep(file, *t, key + ".", out);
+    } else {
+      out.push_back({key, axis_values(file, key, node)});
+    }
+  }
+}
+
+}  // namespace
+
+std::uint64_t ExperimentFile::group_count() const {
+  std::uint64_t n = 1;
+  for (const SweepAxis& a : sweep) n *= a.values.size();
+  return n;
+}
+
+std::filesystem::path griplab_home() {
+  if (const char* env = std::getenv("GRIPLAB_HOME"); env && *env) return env;
+  return GRIPLAB_SOURCE_DIR;
+}
+
+std::filesystem::path find_experiment(const std::string& name_or_path) {
+  const std::filesystem::path direct(name_or_path);
+  if (std::filesystem::is_regular_file(direct)) return direct;
+  const std::filesystem::path named = griplab_home() / "experiments" / (name_or_path + ".toml");
+  if (std::filesystem::is_regular_file(named)) return named;
+  throw InputError("experiment '" + name_or_path + "': no such file, and no " + named.string() +
+                   " (see `griplab list experiments`)");
+}
+
+FlatConfig load_flat_toml(const std::filesystem::path& path, const std::string& key_prefix) {
+  const toml::table table = parse_toml(path);
+  FlatConfig out;
+  flatten(path, table, key_prefix, out);
+  return out;
+}
+
+ExperimentFile load_experiment(const std::filesystem::path& path,
+                               const std::vector<std::string>& overrides) {
+  const toml::table table = parse_toml(path);
+  ExperimentFile e;
+  e.path = path;
+  e.name = path.stem().string();
+  {
+    std::ifstream in(path);
+    std::ostringstream os;
+    os << in.rdbuf();
+    e.text = os.str();
+  }
+  for (const auto& [k, node] : table) {
+    const std::string section(k.str());
+    if (section == "experiment") {
+      const toml::table* t = node.as_table();
+      if (!t) fail(where(path, node), "experiment", "expected a table");
+      for (const auto& [ek, en] : *t) {
+        const std::string key = "experiment." + std::string(ek.str());
+        if (key == "experiment.name") {
+          e.name = en.value<std::string>().value_or(e.name);
+        } else if (key == "experiment.description") {
+          e.description = en.value<std::string>().value_or("");
+        } else if (key == "experiment.trials_per_group" || key == "experiment.seed") {
+          const auto v = en.value<std::int64_t>();
+          if (!v || *v < (key == "experiment.seed" ? 0 : 1)) {
+            fail(where(path, en), key,
+                 key == "experiment.seed" ? "expected an integer >= 0" : "expected an integer >= 1");
+          }
+          (key == "experiment.seed" ? e.seed : e.trials_per_group) = static_cast<std::uint64_t>(*v);
+        } else {
+          fail(where(path, en), key,
+               "unknown key (valid: name, description, trials_per_group, seed)");
+        }
+      }
+    } else if (section == "sweep") {
+      if (const toml::table* t = node.as_table()) collect_sweep(path, *t, "", e.sweep);
+    } else if (section == "random") {
+      if (const toml::table* t = node.as_table()) collect_random(path, *t, "", e.random);
+    } else if (const toml::table* t = node.as_table()) {
+      flatten(path, *t, section + ".", e.fixed);
+    } else {
+      fail(where(path, node), section, "top-level values must be inside a [section]");
+    }
+  }
+
+  // --set KEY=VALUE: the one value replaces a fixed, swept or random key.
+  if (!overrides.empty()) e.text += "\n# --set overrides\n";
+  for (const std::string& o : overrides) {
+    const auto eq = o.find('=');
+    if (eq == std::string::npos || eq == 0) {
+      throw InputError("--set " + o + ": expected KEY=VALUE, e.g. --set policy.K_L=1.3");
+    }
+    const std::string key = o.substr(0, eq);
+    ConfigValue v = parse_cli_value(o.substr(eq + 1), "--set " + key);
+    if (key == "experiment.trials_per_group" || key == "experiment.seed") {
+      if (!v.is_number() || std::get<double>(v.value) < (key == "experiment.seed" ? 0 : 1)) {
+        throw InputError("--set " + o + ": expected an integer");
+      }
+      (key == "experiment.seed" ? e.seed : e.trials_per_group) =
+          static_cast<std::uint64_t>(std::get<double>(v.value));
+    } else {
+      if (key.ends_with(".mesh") && v.is_text()) {
+        v.value = std::filesystem::absolute(std::get<std::string>(v.value)).lexically_normal().string();
+      }
+      std::erase_if(e.sweep, [&](const SweepAxis& a) { return a.key == key; });
+      std::erase_if(e.random, [&](const RandomDraw& d) { return d.key == key; });
+      e.fixed[key] = v;
+    }
+    e.text += key + " = " + v.to_text() + "\n";
+  }
+  return e;
+}
+
+}  // namespace griplab::experiments

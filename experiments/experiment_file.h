@@ -1,0 +1,72 @@
+#pragma once
+// An experiment file (SPEC §5), parsed and flattened.
+//
+//   [experiment]  name, description, trials_per_group, seed
+//   [world] [hand] [object] [scene] [protocol] [sensors.*] [grip] [policy] [force_controller]
+//                 fixed values, by dotted key (see `griplab list keys`)
+//   [sweep]       grid axes: "key" = [v1, v2, ...] or { start, stop, step }
+//   [random]      per-trial draws: "key" = { relative = r } | { uniform = [lo, hi] } |
+//                 { normal = [mean, std], min = lo, max = hi } | { log_uniform = [lo, hi] } |
+//                 { choice = [a, b, ...] }
+//
+// Groups are the points of the grid, the last axis (in key order) varying fastest; every
+// group runs `trials_per_group` trials. Trial t belongs to group t / trials_per_group.
+
+#include "experiments/config_value.h"
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace griplab::experiments {
+
+struct SweepAxis {
+  std::string key;
+  std::vector<ConfigValue> values;
+};
+
+enum class DistributionKind { relative, uniform, normal, log_uniform, choice };
+
+struct RandomDraw {
+  std::string key;
+  DistributionKind kind = DistributionKind::uniform;
+  double a = 0.0;  ///< relative: half-width fraction; uniform/log_uniform: lo; normal: mean
+  double b = 0.0;  ///< uniform/log_uniform: hi; normal: std
+  double min = -1e300;  ///< normal: clamp bounds
+  double max = 1e300;
+  std::vector<ConfigValue> choices;
+  std::string origin;
+};
+
+struct ExperimentFile {
+  std::filesystem::path path;
+  std::string name;
+  std::string description;
+  std::uint64_t trials_per_group = 1;
+  std::uint64_t seed = 1;
+  FlatConfig fixed;                 ///< every value that is neither swept nor random
+  std::vector<SweepAxis> sweep;     ///< in key order
+  std::vector<RandomDraw> random;   ///< in key order
+  std::string text;                 ///< the file's text followed by the --set overrides
+
+  [[nodiscard]] std::uint64_t group_count() const;
+  [[nodiscard]] std::uint64_t trial_count() const { return group_count() * trials_per_group; }
+};
+
+/// Where experiments and object cards live: $GRIPLAB_HOME, else the source tree.
+[[nodiscard]] std::filesystem::path griplab_home();
+
+/// Resolves an experiment argument: an existing path, or a name in experiments/.
+[[nodiscard]] std::filesystem::path find_experiment(const std::string& name_or_path);
+
+/// Loads and flattens an experiment file and applies `--set KEY=VALUE` overrides (a set on a
+/// swept or random key replaces it with the one value). Throws InputError (file:line or key).
+[[nodiscard]] ExperimentFile load_experiment(const std::filesystem::path& path,
+                                             const std::vector<std::string>& overrides);
+
+/// Flattens one TOML file into dotted keys (used for object cards too). Throws InputError.
+[[nodiscard]] FlatConfig load_flat_toml(const std::filesystem::path& path,
+                                        const std::string& key_prefix);
+
+}  // namespace griplab::experiments

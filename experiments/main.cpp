@@ -1,0 +1,205 @@
+// griplab command line (SPEC §6): run, trace, merge, list, check.
+
+#include "engine/input_error.h"
+#include "experiments/experiment.h"
+#include "experiments/experiment_file.h"
+#include "experiments/number_format.h"
+#include "experiments/sweep_runner.h"
+#include "experiments/trace_writer.h"
+#include "policies/policy_registry.h"
+
+#include <CLI/CLI.hpp>
+
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+namespace {
+
+using namespace griplab;
+using namespace griplab::experiments;
+
+std::atomic<bool> g_interrupt{false};
+void on_sigint(int) { g_interrupt = true; }
+
+constexpr int kInputErrorExit = 2;
+
+/// "I/N" -> (I, N).
+std::pair<std::uint64_t, std::uint64_t> parse_shard(const std::string& text) {
+  const auto slash = text.find('/');
+  try {
+    if (slash == std::string::npos) throw std::invalid_argument("no slash");
+    const auto i = std::stoull(text.substr(0, slash));
+    const auto n = std::stoull(text.substr(slash + 1));
+    if (n == 0 || i >= n) throw std::invalid_argument("range");
+    return {i, n};
+  } catch (const std::exception&) {
+    throw InputError("--shard " + text + ": expected I/N with 0 <= I < N, e.g. --shard 0/4");
+  }
+}
+
+void print_file(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  if (in) std::cout << in.rdbuf();
+}
+
+Experiment load(const std::string& name, const std::vector<std::string>& sets,
+                std::optional<std::uint64_t> trials, std::optional<std::uint64_t> seed) {
+  std::vector<std::string> all = sets;
+  if (trials) all.push_back("experiment.trials_per_group=" + std::to_string(*trials));
+  if (seed) all.push_back("experiment.seed=" + std::to_string(*seed));
+  return Experiment(load_experiment(find_experiment(name), all));
+}
+
+int list(const std::string& what) {
+  const std::filesystem::path home = griplab_home();
+  const auto list_dir = [](const std::filesystem::path& dir) {
+    std::vector<std::string> names;
+    if (std::filesystem::is_directory(dir)) {
+      for (const auto& e : std::filesystem::directory_iterator(dir)) {
+        if (e.path().extension() == ".toml") names.push_back(e.path().stem().string());
+      }
+    }
+    std::sort(names.begin(), names.end());
+    for (const auto& n : names) std::cout << "  " << n << "\n";
+  };
+  if (what.empty() || what == "experiments") {
+    std::cout << "experiments (" << (home / "experiments").string() << "):\n";
+    list_dir(home / "experiments");
+  }
+  if (what.empty() || what == "objects") {
+    std::cout << "objects (" << (home / "assets" / "objects").string() << "):\n";
+    list_dir(home / "assets" / "objects");
+  }
+  if (what.empty() || what == "policies") {
+    std::cout << "policies:\n";
+    for (const auto& p : policies::list_policies()) {
+      std::cout << "  " << p.name << ": " << p.description << "\n";
+      for (const auto& f : policies::policy_params(p.name)) {
+        std::cout << "      policy." << f.key << " = " << format_number(f.default_value) << " ["
+                  << f.unit << "] " << f.description << "\n";
+      }
+    }
+    std::cout << "force controllers:\n";
+    for (const auto& c : policies::list_force_controllers()) {
+      std::cout << "  " << c.name << ": " << c.description << "\n";
+    }
+  }
+  if (what == "keys") {
+    for (const auto& [k, v] : list_trial_keys()) std::cout << k << " = " << v << "\n";
+  }
+  if (!what.empty() && what != "experiments" && what != "objects" && what != "policies" &&
+      what != "keys") {
+    throw InputError("list " + what + ": expected experiments, objects, policies or keys");
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"griplab: grasp-force policy experiments on Bullet"};
+  app.require_subcommand(1);
+
+  std::string experiment;
+  std::vector<std::string> sets;
+  std::string out_dir;
+  std::optional<std::uint64_t> trials;
+  std::optional<std::uint64_t> seed;
+  unsigned jobs = 0;
+  std::string shard = "0/1";
+  bool resume = false;
+  bool quiet = false;
+
+  CLI::App* run = app.add_subcommand("run", "run an experiment's trials");
+  run->add_option("experiment", experiment, "experiment file or name in experiments/")->required();
+  run->add_option("--out", out_dir, "run directory (default runs/NAME)");
+  run->add_option("--trials", trials, "trials per group");
+  run->add_option("--seed", seed, "master seed");
+  run->add_option("--jobs", jobs, "worker threads (0 = all cores)");
+  run->add_option("--set", sets, "override a value: KEY=VALUE (dotted key)");
+  run->add_option("--shard", shard, "run part I of N: I/N");
+  run->add_flag("--resume", resume, "finish an interrupted run in --out");
+  run->add_flag("--quiet", quiet, "no progress bar, no table");
+
+  std::uint64_t trace_trial = 0;
+  CLI::App* trace = app.add_subcommand("trace", "run one trial and write its time series");
+  trace->add_option("experiment", experiment, "experiment file or name")->required();
+  trace->add_option("--set", sets, "override a value: KEY=VALUE");
+  trace->add_option("--trial", trace_trial, "trial index");
+  trace->add_option("--out", out_dir, "output directory (default runs/NAME-trace)");
+
+  std::vector<std::string> shard_dirs;
+  CLI::App* merge = app.add_subcommand("merge", "merge shard run directories");
+  merge->add_option("out_dir", out_dir, "merged run directory")->required();
+  merge->add_option("shard_dirs", shard_dirs, "shard run directories")->required();
+
+  std::string what;
+  CLI::App* list_cmd = app.add_subcommand("list", "list experiments, objects, policies or keys");
+  list_cmd->add_option("what", what, "experiments | objects | policies | keys");
+
+  std::string check_file;
+  CLI::App* check = app.add_subcommand("check", "validate an experiment file without running it");
+  check->add_option("file", check_file, "experiment file or name")->required();
+  check->add_option("--set", sets, "override a value: KEY=VALUE");
+
+  CLI11_PARSE(app, argc, argv);
+
+  try {
+    if (run->parsed()) {
+      Experiment e = load(experiment, sets, trials, seed);
+      RunOptions o;
+      o.out_dir = out_dir.empty() ? std::filesystem::path("runs") / e.name() : std::filesystem::path(out_dir);
+      o.jobs = jobs;
+      std::tie(o.shard_index, o.shard_count) = parse_shard(shard);
+      o.resume = resume;
+      o.quiet = quiet;
+      o.experiment_text = e.file().text;
+      o.interrupt = &g_interrupt;
+      std::signal(SIGINT, on_sigint);
+      const RunSummary s = run_sweep(e, o);
+      if (!quiet) {
+        print_file(s.out_dir / "summary.md");
+        std::cerr << "griplab: " << s.finished << "/" << s.shard_trials << " trials in "
+                  << s.out_dir.string() << " (" << format_number(std::round(s.wall_s * 10) / 10)
+                  << " s)" << (s.note.empty() ? "" : "; " + s.note) << "\n";
+      }
+      return s.exit_code();
+    }
+    if (trace->parsed()) {
+      Experiment e = load(experiment, sets, std::nullopt, std::nullopt);
+      const std::filesystem::path dir =
+          out_dir.empty() ? std::filesystem::path("runs") / (e.name() + "-trace") : std::filesystem::path(out_dir);
+      const TraceResult r = write_trace(e, trace_trial, dir);
+      std::cout << "trial " << trace_trial << ": " << engine::to_string(r.row.outcome)
+                << " (peak grip " << format_number(r.row.metrics.peak_grip_N) << " N, slip "
+                << format_number(r.row.metrics.slip_mm) << " mm) -> " << r.csv.string() << "\n";
+      if (!r.note.empty()) std::cerr << "griplab: " << r.note << "\n";
+      return 0;
+    }
+    if (merge->parsed()) {
+      std::vector<std::filesystem::path> dirs(shard_dirs.begin(), shard_dirs.end());
+      const RunSummary s = merge_runs(out_dir, dirs);
+      print_file(s.out_dir / "summary.md");
+      return 0;
+    }
+    if (list_cmd->parsed()) return list(what);
+    if (check->parsed()) {
+      Experiment e = load(check_file, sets, std::nullopt, std::nullopt);
+      std::cout << e.file().path.string() << ": ok, " << e.file().group_count() << " groups x "
+                << e.file().trials_per_group << " trials = " << e.trial_count() << " trials\n";
+      return 0;
+    }
+  } catch (const InputError& e) {
+    std::cerr << "griplab: error: " << e.what() << "\n";
+    return kInputErrorExit;
+  } catch (const std::exception& e) {
+    std::cerr << "griplab: internal error: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

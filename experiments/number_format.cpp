@@ -1,0 +1,42 @@
+#include "experiments/number_format.h"
+
+#include <array>
+#include <charconv>
+#include <cmath>
+#include <system_error>
+
+namespace griplab::experiments {
+
+void append_number(std::string& out, double value) {
+  if (std::isnan(value)) {
+    out += "nan";
+    return;
+  }
+  if (std::isinf(value)) {
+    out += value > 0 ? "inf" : "-inf";
+    return;
+  }
+  // 24 characters hold the longest shortest-round-trip form, e.g. "-2.2250738585072014e-308".
+  std::array<char, 32> buffer{};
+  const auto result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
+  out.append(buffer.data(), result.ptr);
+}
+
+std::string format_number(double value) {
+  std::string text;
+  append_number(text, value);
+  return text;
+}
+
+std::optional<double> parse_number(std::string_view text) {
+  if (text.empty()) return std::nullopt;
+  double value = 0.0;
+  const char* first = text.data();
+  const char* last = text.data() + text.size();
+  const auto result = std::from_chars(first, last, value);
+  // Rejects partial matches ("1.5x") and literals out of double's range ("1e400").
+  if (result.ec != std::errc{} || result.ptr != last) return std::nullopt;
+  return value;
+}
+
+}  // namespace griplab::experiments

@@ -1,0 +1,26 @@
+#pragma once
+// Numbers in text outputs that read back exactly (SPEC §6: "Numbers are written so they read
+// back exactly").
+//
+// A double is written as the shortest decimal string that parses back to the same bits
+// (std::to_chars, round-trip shortest): 0.1 -> "0.1", 100.0 -> "100", 1e-300 -> "1e-300",
+// -0.0 -> "-0". The non-finite values are "nan", "inf" and "-inf" (the sign of a NaN is not kept).
+
+#include <optional>
+#include <string>
+#include <string_view>
+
+namespace griplab::experiments {
+
+/// The shortest text that parse_number() turns back into exactly `value`.
+[[nodiscard]] std::string format_number(double value);
+
+/// Appends format_number(value) to `out` without a temporary string (for hot report loops).
+void append_number(std::string& out, double value);
+
+/// Parses text written by format_number() (or any decimal / scientific literal, "nan", "inf",
+/// "-inf"). The whole of `text` must be the number: no spaces, no leading '+'.
+/// Returns nullopt if it is not a number.
+[[nodiscard]] std::optional<double> parse_number(std::string_view text);
+
+}  // namespace griplab::experiments

@@ -1,0 +1,39 @@
+#include "policies/load_grip_filter.h"
+
+#include <algorithm>
+
+namespace griplab::policies {
+
+std::vector<std::string> LoadGripFilterParams::validate() const {
+  std::vector<std::string> errors = check_fields(*this);
+  if (tau_s > 0.0 && period_s >= 2.0 * tau_s) {
+    errors.push_back(
+        detail::cross_field_error(kKeyPrefix, "period_s", period_s, "<", "2 * tau_s", 2.0 * tau_s) +
+        " (else Eq. 3's pole is <= 0 and the grip rings)");
+  }
+  if (grip_max_N < initial_grip_N) {
+    errors.push_back(detail::cross_field_error(kKeyPrefix, "grip_max_N", grip_max_N,
+                                               ">=", "initial_grip_N", initial_grip_N));
+  }
+  return errors;
+}
+
+namespace {
+LoadGripFilterParams validated(const LoadGripFilterParams& params) {
+  detail::throw_if_invalid(LoadGripFilter::kName, params.validate());
+  return params;
+}
+}  // namespace
+
+LoadGripFilter::LoadGripFilter(const Params& params)
+    : params_(validated(params)),
+      b_(params_.K_L * params_.period_s / (params_.period_s + 2.0 * params_.tau_s)),
+      a_((params_.period_s - 2.0 * params_.tau_s) / (params_.period_s + 2.0 * params_.tau_s)) {}
+
+double LoadGripFilter::update(const GripPolicyInput& input) {
+  const double filter_N = b_ * (input.load_N + state_.load_prev_N) - a_ * state_.filter_N;
+  state_ = {input.load_N, filter_N};
+  return std::clamp(filter_N, params_.initial_grip_N, params_.grip_max_N);
+}
+
+}  // namespace griplab::policies
