@@ -38,7 +38,7 @@ cmake --build "$build" -j "$jobs"
 
 case "$mode" in
   run)
-    exec "$build/griplab" run kl_sweep "$@"
+    exec "$build/griplab" run critical_mu "$@"
     ;;
   test)
     # OpenMPI refuses to run as root unless told it is allowed (CI runs as root).

@@ -1,6 +1,11 @@
 #include "engine/bullet_object_shape.h"
 
+#include "engine/convex_decomposition.h"
 #include "engine/input_error.h"
+#include "engine/mass_properties.h"
+#include "engine/mesh_import.h"
+
+#include <BulletCollision/CollisionShapes/btConvexHullShape.h>
 
 #include <Eigen/Eigenvalues>
 
@@ -22,7 +27,7 @@ btTransform to_bt(const Eigen::Isometry3d& T) {
 /// Inertia tensor (about the centroid, shape axes) of a solid primitive of mass m.
 Eigen::Matrix3d primitive_inertia(const ObjectSpec& s) {
   const double m = s.mass_kg;
-  Eigen::Vector3d d;
+  Eigen::Vector3d d = Eigen::Vector3d::Ones();
   switch (s.shape) {
     case ShapeKind::box: {
       const Eigen::Vector3d e = s.size_m.cwiseProduct(s.size_m);
@@ -41,7 +46,7 @@ Eigen::Matrix3d primitive_inertia(const ObjectSpec& s) {
       d = Eigen::Vector3d(ixx, ixx, 0.5 * m * r * r);
       break;
     }
-    case ShapeKind::mesh: d.setOnes(); break;
+    case ShapeKind::mesh: d.setOnes(); break;  // from the mesh instead
   }
   return d.asDiagonal();
 }
@@ -56,7 +61,7 @@ Eigen::Matrix3d shifted_inertia(const Eigen::Matrix3d& I_centroid, double m,
 
 BulletObjectShape build_object_shape(const ObjectSpec& spec, double margin_m) {
   BulletObjectShape out;
-  Eigen::Matrix3d I_centroid_O;  // inertia about the uniform-density centroid, O axes
+  Eigen::Matrix3d I_centroid_O = Eigen::Matrix3d::Identity();  // about the centroid, O axes
   Eigen::Vector3d centroid_O = Eigen::Vector3d::Zero();
   std::unique_ptr<btCollisionShape> primitive;
   switch (spec.shape) {
@@ -81,14 +86,41 @@ BulletObjectShape build_object_shape(const ObjectSpec& spec, double margin_m) {
       out.aabb_max_O = Eigen::Vector3d(r, r, 0.5 * h);
       break;
     }
-    case ShapeKind::mesh:
-      throw InputError("object '" + spec.name + "': mesh shapes are not available yet");
+    case ShapeKind::mesh: break;
   }
-  I_centroid_O = primitive_inertia(spec);
-  out.aabb_min_O = -out.aabb_max_O;
-  // A sphere's margin is its radius; every other primitive gets the world's margin.
-  if (spec.shape != ShapeKind::sphere) primitive->setMargin(margin_m);
-  out.children.push_back(std::move(primitive));
+  if (primitive) {
+    I_centroid_O = primitive_inertia(spec);
+    out.aabb_min_O = -out.aabb_max_O;
+    // A sphere's margin is its radius; every other primitive gets the world's margin.
+    if (spec.shape != ShapeKind::sphere) primitive->setMargin(margin_m);
+    out.children.push_back(std::move(primitive));
+  } else {
+    MeshImportOptions options;
+    options.scale_to_m = spec.mesh_scale_to_m;
+    const TriangleMesh mesh = load_mesh(spec.mesh_file, options);
+    const MassProperties mp = compute_mass_properties(mesh, spec.mass_kg);
+    out.volume_m3 = mp.volume_m3;
+    centroid_O = mp.com_m;
+    I_centroid_O = mp.inertia_com_kgm2;
+    out.aabb_min_O = mesh.min_corner_m();
+    out.aabb_max_O = mesh.max_corner_m();
+    std::vector<std::vector<Eigen::Vector3d>> hulls;
+    if (spec.mesh_collision == MeshCollision::decomposition) {
+      DecompositionSettings settings;
+      settings.max_hull_vertices = spec.hull_max_vertices;
+      for (ConvexPart& part : decompose_convex(mesh, settings)) hulls.push_back(std::move(part.points_m));
+    } else {
+      hulls.push_back(convex_hull_points(mesh, spec.hull_max_vertices));
+    }
+    for (const auto& points : hulls) {
+      auto hull = std::make_unique<btConvexHullShape>();
+      for (const Eigen::Vector3d& p : points) hull->addPoint(to_bt(p), false);
+      hull->recalcLocalAabb();
+      hull->setMargin(margin_m);
+      hull->initializePolyhedralFeatures();
+      out.children.push_back(std::move(hull));
+    }
+  }
 
   // Principal body frame: centre of mass = centroid + card offset; inertia about it.
   const Eigen::Vector3d com_O = centroid_O + spec.com_offset_m;

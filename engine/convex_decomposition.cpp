@@ -5,7 +5,6 @@
 
 #include <Eigen/Geometry>
 #include <HACD/hacdHACD.h>
-#include <LinearMath/btConvexHull.h>
 #include <LinearMath/btConvexHullComputer.h>
 
 #include <algorithm>
@@ -27,24 +26,53 @@ constexpr double kHacdScale = 1000.0;
 constexpr double kHacdCompacityWeight = 0.1;
 constexpr double kHacdVolumeWeight = 0.0;
 
+// Relative to the point set's size, below which points count as coplanar or inside.
+constexpr double kFlatTolerance = 1e-9;
+
 // Bullet's Extras/HACD writes a global cancel flag in Compute(), so runs are serialized.
 std::mutex& hacd_mutex() {
   static std::mutex mutex;
   return mutex;
 }
 
-std::vector<btVector3> to_bullet(const std::vector<Eigen::Vector3d>& points) {
-  std::vector<btVector3> out;
-  out.reserve(points.size());
-  for (const Eigen::Vector3d& p : points) out.emplace_back(p.x(), p.y(), p.z());
-  return out;
-}
-
-// Exact hull with btConvexHullComputer: vertices and, optionally, faces as vertex loops.
+// Exact hull with btConvexHullComputer: vertices and faces as vertex loops.
 struct ExactHull {
   std::vector<Eigen::Vector3d> vertices;
   std::vector<std::vector<int>> faces;
 };
+
+// btConvexHullComputer works on coordinates rounded to an integer grid, so its vertices can
+// be some micrometres off. Each is moved back onto the nearest input point within
+// kSnapWindow of the points' extent, so that a hull is made of input points.
+constexpr double kSnapWindow = 1e-3;
+
+void snap_to_inputs(std::vector<Eigen::Vector3d>& vertices,
+                    const std::vector<Eigen::Vector3d>& inputs) {
+  std::vector<std::size_t> by_x(inputs.size());
+  for (std::size_t i = 0; i < by_x.size(); ++i) by_x[i] = i;
+  std::sort(by_x.begin(), by_x.end(),
+            [&](std::size_t a, std::size_t b) { return inputs[a].x() < inputs[b].x(); });
+  Eigen::Vector3d lo = inputs.front(), hi = inputs.front();
+  for (const Eigen::Vector3d& p : inputs) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  const double window_m = kSnapWindow * (hi - lo).norm();
+  for (Eigen::Vector3d& v : vertices) {
+    auto it = std::lower_bound(by_x.begin(), by_x.end(), v.x() - window_m,
+                               [&](std::size_t i, double x) { return inputs[i].x() < x; });
+    double best_sq = window_m * window_m;
+    const Eigen::Vector3d* best = nullptr;
+    for (; it != by_x.end() && inputs[*it].x() <= v.x() + window_m; ++it) {
+      const double d_sq = (inputs[*it] - v).squaredNorm();
+      if (d_sq <= best_sq) {
+        best_sq = d_sq;
+        best = &inputs[*it];
+      }
+    }
+    if (best != nullptr) v = *best;
+  }
+}
 
 ExactHull exact_hull(const std::vector<Eigen::Vector3d>& points) {
   btConvexHullComputer computer;
@@ -65,30 +93,82 @@ ExactHull exact_hull(const std::vector<Eigen::Vector3d>& points) {
     } while (edge != first);
     hull.faces.push_back(std::move(loop));
   }
+  snap_to_inputs(hull.vertices, points);
   return hull;
 }
 
-// At most `max_vertices` of `points`: Bullet's HullLibrary grows the hull from a simplex by
-// repeatedly adding the point farthest outside it, and stops at the vertex limit.
+// Outward face planes (unit normal n, offset d: n.x <= d inside) of the hull of `points`.
+std::vector<std::pair<Eigen::Vector3d, double>> face_planes(const std::vector<Eigen::Vector3d>& points) {
+  const ExactHull hull = exact_hull(points);
+  std::vector<std::pair<Eigen::Vector3d, double>> planes;
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  for (const Eigen::Vector3d& v : hull.vertices) centroid += v;
+  centroid /= static_cast<double>(hull.vertices.size());
+  for (const std::vector<int>& loop : hull.faces) {
+    const Eigen::Vector3d& a = hull.vertices[loop[0]];
+    Eigen::Vector3d n = Eigen::Vector3d::Zero();  // Newell's normal of the planar polygon
+    for (std::size_t k = 0; k < loop.size(); ++k) {
+      n += hull.vertices[loop[k]].cross(hull.vertices[loop[(k + 1) % loop.size()]]);
+    }
+    if (n.norm() == 0.0) continue;
+    n.normalize();
+    if (n.dot(a - centroid) < 0.0) n = -n;
+    planes.emplace_back(n, n.dot(a));
+  }
+  return planes;
+}
+
+// Index of the point farthest from the subspace through the chosen points (a point, line or
+// plane), and that distance.
+std::pair<std::size_t, double> farthest_from(const std::vector<Eigen::Vector3d>& points,
+                                             const std::vector<std::size_t>& chosen) {
+  const Eigen::Vector3d& o = points[chosen[0]];
+  Eigen::Vector3d u = Eigen::Vector3d::Zero();
+  Eigen::Vector3d n = Eigen::Vector3d::Zero();
+  if (chosen.size() >= 2) u = (points[chosen[1]] - o).normalized();
+  if (chosen.size() >= 3) n = u.cross(points[chosen[2]] - o).normalized();
+  std::pair<std::size_t, double> best{0, -1.0};
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const Eigen::Vector3d d = points[i] - o;
+    const double distance = chosen.size() >= 3   ? std::abs(n.dot(d))
+                            : chosen.size() == 2 ? (d - u.dot(d) * u).norm()
+                                                 : d.norm();
+    if (distance > best.second) best = {i, distance};
+  }
+  return best;
+}
+
+// At most `max_vertices` of the hull vertices `points`, grown from a large tetrahedron by
+// repeatedly adding the point farthest outside the hull of those chosen so far (the greedy
+// simplification of incremental hull algorithms). Throws if the points are flat.
 std::vector<Eigen::Vector3d> limit_vertices(const std::vector<Eigen::Vector3d>& points,
-                                            int max_vertices) {
-  if (static_cast<int>(points.size()) <= max_vertices) return points;
-  const std::vector<btVector3> input = to_bullet(points);
-  HullDesc desc(QF_TRIANGLES, static_cast<unsigned>(input.size()), input.data(),
-                sizeof(btVector3));
-  desc.mMaxVertices = static_cast<unsigned>(max_vertices);
-  HullLibrary library;
-  HullResult result;
-  if (library.CreateConvexHull(desc, result) != QE_OK) {
-    throw std::invalid_argument("convex hull: Bullet's HullLibrary failed on " +
-                                std::to_string(points.size()) + " points");
+                                            std::size_t max_vertices) {
+  std::vector<std::size_t> chosen = {0};
+  chosen[0] = farthest_from(points, chosen).first;  // an extreme point
+  double size_m = 0.0;
+  while (chosen.size() < 4) {
+    const auto [index, distance] = farthest_from(points, chosen);
+    if (chosen.size() == 1) size_m = distance;
+    if (!(distance > kFlatTolerance * size_m)) {
+      throw std::invalid_argument("convex hull: the " + std::to_string(points.size()) +
+                                  " points are flat (they span no volume)");
+    }
+    chosen.push_back(index);
   }
   std::vector<Eigen::Vector3d> out;
-  for (int i = 0; i < result.m_OutputVertices.size(); ++i) {
-    const btVector3& p = result.m_OutputVertices[i];
-    out.emplace_back(p.x(), p.y(), p.z());
+  for (std::size_t i : chosen) out.push_back(points[i]);
+  if (points.size() <= max_vertices) return points;
+  while (out.size() < max_vertices) {
+    const auto planes = face_planes(out);
+    std::pair<std::size_t, double> best{0, 0.0};
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      double outside_m = -std::numeric_limits<double>::infinity();
+      for (const auto& [n, d] : planes) outside_m = std::max(outside_m, n.dot(points[i]) - d);
+      if (outside_m > best.second) best = {i, outside_m};
+    }
+    if (!(best.second > kFlatTolerance * size_m)) break;  // all points are (nearly) inside
+    out.push_back(points[best.first]);
   }
-  library.ReleaseResult(result);
   return out;
 }
 
@@ -122,7 +202,7 @@ std::vector<ConvexPart> run_hacd(const TriangleMesh& mesh, std::size_t min_clust
   hacd.SetNVerticesPerCH(static_cast<std::size_t>(max_hull_vertices));
   // The opposite side of a thin wall counts towards concavity, so a cluster cannot swallow
   // the inside of a cup.
-  hacd.SetAddExtraDistPoints(true);
+  hacd.SetAddExtraDistPoints(std::getenv("HACD_NOEXTRA") == nullptr);
   hacd.SetAddNeighboursDistPoints(false);
   hacd.SetAddFacesPoints(false);
   if (!hacd.Compute()) throw std::invalid_argument("decompose_convex: HACD failed");
@@ -168,12 +248,8 @@ std::vector<Eigen::Vector3d> convex_hull_points(const TriangleMesh& mesh, int ma
                                 std::to_string(mesh.vertices_m.size()) +
                                 " vertices (expected >= 4)");
   }
-  const ExactHull hull = exact_hull(mesh.vertices_m);
-  if (hull.vertices.size() < 4) {
-    throw std::invalid_argument("convex_hull_points: the mesh is flat (its hull has " +
-                                std::to_string(hull.vertices.size()) + " vertices)");
-  }
-  return limit_vertices(hull.vertices, max_vertices);
+  return limit_vertices(exact_hull(mesh.vertices_m).vertices,
+                        static_cast<std::size_t>(max_vertices));
 }
 
 std::vector<ConvexPart> decompose_convex(const TriangleMesh& mesh,

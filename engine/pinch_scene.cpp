@@ -492,6 +492,10 @@ void PinchScene::set_object_mass(double mass_kg) {
   impl_->object->updateInertiaTensor();
 }
 
+void PinchScene::apply_object_force(const Eigen::Vector3d& f_W) {
+  impl_->object->applyCentralForce(to_bt(f_W));
+}
+
 void PinchScene::step() { impl_->step(); }
 double PinchScene::time_s() const { return impl_->time_s; }
 double PinchScene::time_step_s() const { return impl_->spec.world.time_step_s; }

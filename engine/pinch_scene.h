@@ -78,6 +78,9 @@ class PinchScene final {
   void command_fingers(const FingerCommand& command);
   /// Changes the object's mass (inertia scaled with it), e.g. a cup being filled.
   void set_object_mass(double mass_kg);
+  /// A force on the object's centre of mass during the next step only (a perturbation or a
+  /// pull), world frame [N].
+  void apply_object_force(const Eigen::Vector3d& f_W);
   /// Advances one fixed step.
   void step();
 

@@ -5,6 +5,7 @@
 
 #include <toml++/toml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -282,6 +283,16 @@ ExperimentFile load_experiment(const std::filesystem::path& path,
     } else {
       if (key.ends_with(".mesh") && v.is_text()) {
         v.value = std::filesystem::absolute(std::get<std::string>(v.value)).lexically_normal().string();
+      }
+      // A list on a swept key gives the axis new values; anything else fixes the key.
+      const auto axis = std::find_if(e.sweep.begin(), e.sweep.end(),
+                                     [&](const SweepAxis& a) { return a.key == key; });
+      if (axis != e.sweep.end() && std::holds_alternative<std::vector<double>>(v.value)) {
+        axis->values.clear();
+        for (double x : std::get<std::vector<double>>(v.value)) axis->values.push_back({x, v.origin});
+        if (axis->values.empty()) throw InputError("--set " + o + ": a sweep axis needs values");
+        e.text += key + " = " + v.to_text() + "\n";
+        continue;
       }
       std::erase_if(e.sweep, [&](const SweepAxis& a) { return a.key == key; });
       std::erase_if(e.random, [&](const RandomDraw& d) { return d.key == key; });

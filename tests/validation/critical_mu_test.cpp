@@ -1,0 +1,67 @@
+// experiments/critical_mu.toml (issue "simulation core"): a constant grip of
+// factor x m g / (2 mu) slips for every factor <= 0.98 and holds for every factor >= 1.02,
+// on the file's grid and for random (mu, mass) in [0.2, 1.5] x [0.02, 0.5] kg via --set.
+
+#include "engine/random.h"
+#include "experiments/experiment.h"
+
+#include <gtest/gtest.h>
+
+#include <future>
+
+namespace griplab::experiments {
+namespace {
+
+const std::filesystem::path kFile = std::filesystem::path(GRIPLAB_SOURCE_DIR) / "experiments" /
+                                    "critical_mu.toml";
+
+double factor_of(const TrialRow& row) {
+  for (const ParameterValue& p : row.parameters) {
+    if (p.key == "grip.coulomb_factor") return p.number;
+  }
+  return 1.0;
+}
+
+/// Runs every trial of `e` on two threads.
+std::vector<TrialRow> run_all(const Experiment& e) {
+  std::vector<TrialRow> rows(e.trial_count());
+  const auto half = [&](std::uint64_t first) {
+    for (std::uint64_t i = first; i < e.trial_count(); i += 2) rows[i] = e.run(i);
+  };
+  auto other = std::async(std::launch::async, half, 1);
+  half(0);
+  other.get();
+  return rows;
+}
+
+void expect_coulomb_boundary(const std::vector<TrialRow>& rows) {
+  for (const TrialRow& row : rows) {
+    const double f = factor_of(row);
+    SCOPED_TRACE(testing::Message() << "trial " << row.trial << " factor " << f);
+    ASSERT_TRUE(row.metrics.invalid_reason.empty()) << row.metrics.invalid_reason;
+    if (f <= 0.98) EXPECT_EQ(row.outcome, engine::Outcome::slipped);
+    if (f >= 1.02) EXPECT_EQ(row.outcome, engine::Outcome::held);
+  }
+}
+
+TEST(CriticalMu, FileGridSlipsBelowAndHoldsAboveCoulomb) {
+  const Experiment e(load_experiment(kFile, {}));
+  ASSERT_EQ(e.trial_count(), 30u);
+  expect_coulomb_boundary(run_all(e));
+}
+
+TEST(CriticalMu, RandomFrictionAndMassViaSet) {
+  engine::Rng rng(20261214);
+  for (int i = 0; i < 3; ++i) {
+    const double mu = rng.uniform(0.2, 1.5);
+    const double mass = rng.uniform(0.02, 0.5);
+    const Experiment e(load_experiment(
+        kFile, {"object.mu=" + std::to_string(mu), "object.mass_kg=" + std::to_string(mass),
+                "grip.coulomb_factor=[0.98, 1.02]"}));
+    SCOPED_TRACE(testing::Message() << "mu " << mu << ", mass " << mass << " kg");
+    expect_coulomb_boundary(run_all(e));
+  }
+}
+
+}  // namespace
+}  // namespace griplab::experiments
