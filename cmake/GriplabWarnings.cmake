@@ -1,7 +1,9 @@
 # Warnings for griplab's own targets (not for third-party headers, which are SYSTEM includes).
 function(griplab_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
-                                           -Wno-sign-conversion -Wnon-virtual-dtor)
+                                           -Wno-sign-conversion -Wnon-virtual-dtor
+                                           # GCC 12 reports false positives inside Eigen
+                                           -Wno-maybe-uninitialized)
   if(GRIPLAB_WERROR)
     target_compile_options(${target} PRIVATE -Werror)
   endif()

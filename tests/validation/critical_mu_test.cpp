@@ -39,8 +39,12 @@ void expect_coulomb_boundary(const std::vector<TrialRow>& rows) {
     const double f = factor_of(row);
     SCOPED_TRACE(testing::Message() << "trial " << row.trial << " factor " << f);
     ASSERT_TRUE(row.metrics.invalid_reason.empty()) << row.metrics.invalid_reason;
-    if (f <= 0.98) EXPECT_EQ(row.outcome, engine::Outcome::slipped);
-    if (f >= 1.02) EXPECT_EQ(row.outcome, engine::Outcome::held);
+    if (f <= 0.98) {
+      EXPECT_EQ(row.outcome, engine::Outcome::slipped);
+    }
+    if (f >= 1.02) {
+      EXPECT_EQ(row.outcome, engine::Outcome::held);
+    }
   }
 }
 
