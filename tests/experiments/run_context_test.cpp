@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include <regex>
+#include <cctype>
 #include <sstream>
 
 namespace griplab::experiments {
@@ -22,7 +22,16 @@ TEST(RunContext, DescribesThisBuildAndHost) {
   EXPECT_FALSE(context.git_sha.empty());
   EXPECT_FALSE(context.build_type.empty());
   EXPECT_FALSE(context.host.empty());
-  EXPECT_TRUE(std::regex_match(context.date_utc, std::regex(R"(\d{4}-\d\d-\d\dT\d\d:\d\d:\d\dZ)")));
+  // Shape "YYYY-MM-DDThh:mm:ssZ": digits everywhere except the separators.
+  const std::string shape = "dddd-dd-ddTdd:dd:ddZ";
+  ASSERT_EQ(context.date_utc.size(), shape.size()) << context.date_utc;
+  for (std::size_t i = 0; i < shape.size(); ++i) {
+    if (shape[i] == 'd') {
+      EXPECT_TRUE(std::isdigit(static_cast<unsigned char>(context.date_utc[i]))) << context.date_utc;
+    } else {
+      EXPECT_EQ(context.date_utc[i], shape[i]) << context.date_utc;
+    }
+  }
   EXPECT_EQ(context.master_seed, 42u);
   EXPECT_EQ(context.experiment_text, "[trials]\nper_group = 5\n");
 }
