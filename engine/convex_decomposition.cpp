@@ -3,17 +3,21 @@
 #include "engine/mass_properties.h"
 #include "engine/mesh_decimation.h"
 
-#include <Eigen/Geometry>
 #include <HACD/hacdHACD.h>
 #include <LinearMath/btConvexHullComputer.h>
+#include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
 
 #include <algorithm>
-#include <cstdio>
-#include <cstdlib>
+#include <array>
+#include <cmath>
+#include <cstdint>
 #include <limits>
 #include <mutex>
 #include <stdexcept>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace griplab::engine {
 namespace {
@@ -28,6 +32,15 @@ constexpr double kHacdVolumeWeight = 0.0;
 
 // Relative to the point set's size, below which points count as coplanar or inside.
 constexpr double kFlatTolerance = 1e-9;
+// Fan triangles of a hull face whose corner angle has a smaller sine are slivers; their
+// normals are not used by convex_hull_contains.
+constexpr double kSliverSine = 1e-6;
+// A cluster whose hull has more than this times its surface area is split (bridges_a_gap).
+constexpr double kMaxHullToSurfaceArea = 3.0;
+// Thickness of the slab made of a planar cluster, as a fraction of max_concavity_m.
+constexpr double kFlatPartThickness = 0.5;
+// Vertex limit for HACD's own cluster hulls, which are not used.
+constexpr std::size_t kHacdHullVertices = 8;
 
 // Bullet's Extras/HACD writes a global cancel flag in Compute(), so runs are serialized.
 std::mutex& hacd_mutex() {
@@ -35,50 +48,20 @@ std::mutex& hacd_mutex() {
   return mutex;
 }
 
-// Exact hull with btConvexHullComputer: vertices and faces as vertex loops.
-struct ExactHull {
+// The convex hull by btConvexHullComputer: vertices and faces as vertex loops. Bullet rounds
+// the coordinates to a grid of 10216 steps along each axis of the points' bounding box, so
+// the vertices lie within about 1e-4 of the box size of input points (micrometres for an
+// object), in exchange for a consistent hull.
+struct BulletHull {
   std::vector<Eigen::Vector3d> vertices;
   std::vector<std::vector<int>> faces;
 };
 
-// btConvexHullComputer works on coordinates rounded to an integer grid, so its vertices can
-// be some micrometres off. Each is moved back onto the nearest input point within
-// kSnapWindow of the points' extent, so that a hull is made of input points.
-constexpr double kSnapWindow = 1e-3;
-
-void snap_to_inputs(std::vector<Eigen::Vector3d>& vertices,
-                    const std::vector<Eigen::Vector3d>& inputs) {
-  std::vector<std::size_t> by_x(inputs.size());
-  for (std::size_t i = 0; i < by_x.size(); ++i) by_x[i] = i;
-  std::sort(by_x.begin(), by_x.end(),
-            [&](std::size_t a, std::size_t b) { return inputs[a].x() < inputs[b].x(); });
-  Eigen::Vector3d lo = inputs.front(), hi = inputs.front();
-  for (const Eigen::Vector3d& p : inputs) {
-    lo = lo.cwiseMin(p);
-    hi = hi.cwiseMax(p);
-  }
-  const double window_m = kSnapWindow * (hi - lo).norm();
-  for (Eigen::Vector3d& v : vertices) {
-    auto it = std::lower_bound(by_x.begin(), by_x.end(), v.x() - window_m,
-                               [&](std::size_t i, double x) { return inputs[i].x() < x; });
-    double best_sq = window_m * window_m;
-    const Eigen::Vector3d* best = nullptr;
-    for (; it != by_x.end() && inputs[*it].x() <= v.x() + window_m; ++it) {
-      const double d_sq = (inputs[*it] - v).squaredNorm();
-      if (d_sq <= best_sq) {
-        best_sq = d_sq;
-        best = &inputs[*it];
-      }
-    }
-    if (best != nullptr) v = *best;
-  }
-}
-
-ExactHull exact_hull(const std::vector<Eigen::Vector3d>& points) {
+BulletHull bullet_hull(const std::vector<Eigen::Vector3d>& points) {
   btConvexHullComputer computer;
   computer.compute(points.front().data(), static_cast<int>(sizeof(Eigen::Vector3d)),
                    static_cast<int>(points.size()), 0.0, 0.0);
-  ExactHull hull;
+  BulletHull hull;
   for (int v = 0; v < computer.vertices.size(); ++v) {
     const btVector3& p = computer.vertices[v];
     hull.vertices.emplace_back(p.x(), p.y(), p.z());
@@ -93,13 +76,13 @@ ExactHull exact_hull(const std::vector<Eigen::Vector3d>& points) {
     } while (edge != first);
     hull.faces.push_back(std::move(loop));
   }
-  snap_to_inputs(hull.vertices, points);
   return hull;
 }
 
 // Outward face planes (unit normal n, offset d: n.x <= d inside) of the hull of `points`.
-std::vector<std::pair<Eigen::Vector3d, double>> face_planes(const std::vector<Eigen::Vector3d>& points) {
-  const ExactHull hull = exact_hull(points);
+std::vector<std::pair<Eigen::Vector3d, double>> face_planes(
+    const std::vector<Eigen::Vector3d>& points) {
+  const BulletHull hull = bullet_hull(points);
   std::vector<std::pair<Eigen::Vector3d, double>> planes;
   Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
   for (const Eigen::Vector3d& v : hull.vertices) centroid += v;
@@ -138,26 +121,40 @@ std::pair<std::size_t, double> farthest_from(const std::vector<Eigen::Vector3d>&
   return best;
 }
 
+// Indices of four points spanning a large tetrahedron (an extreme point, the farthest from
+// it, the farthest from their line, the farthest from their plane), and the size scale;
+// fewer than four if the points are flat.
+std::pair<std::vector<std::size_t>, double> initial_simplex(
+    const std::vector<Eigen::Vector3d>& points) {
+  std::vector<std::size_t> chosen = {0};
+  chosen[0] = farthest_from(points, chosen).first;
+  double size_m = 0.0;
+  while (chosen.size() < 4) {
+    const auto [index, distance] = farthest_from(points, chosen);
+    if (chosen.size() == 1) size_m = distance;
+    if (!(distance > kFlatTolerance * size_m)) break;
+    chosen.push_back(index);
+  }
+  return {chosen, size_m};
+}
+
+bool is_flat(const std::vector<Eigen::Vector3d>& points) {
+  return points.size() < 4 || initial_simplex(points).first.size() < 4;
+}
+
 // At most `max_vertices` of the hull vertices `points`, grown from a large tetrahedron by
 // repeatedly adding the point farthest outside the hull of those chosen so far (the greedy
 // simplification of incremental hull algorithms). Throws if the points are flat.
 std::vector<Eigen::Vector3d> limit_vertices(const std::vector<Eigen::Vector3d>& points,
                                             std::size_t max_vertices) {
-  std::vector<std::size_t> chosen = {0};
-  chosen[0] = farthest_from(points, chosen).first;  // an extreme point
-  double size_m = 0.0;
-  while (chosen.size() < 4) {
-    const auto [index, distance] = farthest_from(points, chosen);
-    if (chosen.size() == 1) size_m = distance;
-    if (!(distance > kFlatTolerance * size_m)) {
-      throw std::invalid_argument("convex hull: the " + std::to_string(points.size()) +
-                                  " points are flat (they span no volume)");
-    }
-    chosen.push_back(index);
+  const auto [chosen, size_m] = initial_simplex(points);
+  if (chosen.size() < 4) {
+    throw std::invalid_argument("convex hull: the " + std::to_string(points.size()) +
+                                " points are flat (they span no volume)");
   }
+  if (points.size() <= max_vertices) return points;
   std::vector<Eigen::Vector3d> out;
   for (std::size_t i : chosen) out.push_back(points[i]);
-  if (points.size() <= max_vertices) return points;
   while (out.size() < max_vertices) {
     const auto planes = face_planes(out);
     std::pair<std::size_t, double> best{0, 0.0};
@@ -176,10 +173,10 @@ double diagonal_m(const TriangleMesh& mesh) {
   return (mesh.max_corner_m() - mesh.min_corner_m()).norm();
 }
 
-// One HACD run; `min_clusters` and `concavity` (in HACD units) stop the merging, whichever
-// is reached first.
-std::vector<ConvexPart> run_hacd(const TriangleMesh& mesh, std::size_t min_clusters,
-                                 double concavity, int max_hull_vertices) {
+// One HACD run: the triangles of each cluster. `min_clusters` and `concavity` (in HACD
+// units) stop the merging, whichever is reached first.
+std::vector<std::vector<std::size_t>> run_hacd(const TriangleMesh& mesh, std::size_t min_clusters,
+                                               double concavity) {
   // HACD normalizes the points in place, so it gets its own copies.
   std::vector<HACD::Vec3<HACD::Real>> points;
   points.reserve(mesh.vertices_m.size());
@@ -199,24 +196,127 @@ std::vector<ConvexPart> run_hacd(const TriangleMesh& mesh, std::size_t min_clust
   hacd.SetVolumeWeight(kHacdVolumeWeight);
   hacd.SetNClusters(min_clusters);
   hacd.SetConcavity(concavity);
-  hacd.SetNVerticesPerCH(static_cast<std::size_t>(max_hull_vertices));
+  // HACD's own hulls are not used (its incremental hull drops points on meshes with many
+  // coplanar vertices); a small limit keeps their final computation cheap.
+  hacd.SetNVerticesPerCH(kHacdHullVertices);
   // The opposite side of a thin wall counts towards concavity, so a cluster cannot swallow
   // the inside of a cup.
-  hacd.SetAddExtraDistPoints(std::getenv("HACD_NOEXTRA") == nullptr);
+  hacd.SetAddExtraDistPoints(true);
   hacd.SetAddNeighboursDistPoints(false);
   hacd.SetAddFacesPoints(false);
   if (!hacd.Compute()) throw std::invalid_argument("decompose_convex: HACD failed");
 
-  std::vector<ConvexPart> parts;
-  for (std::size_t c = 0; c < hacd.GetNClusters(); ++c) {
-    std::vector<HACD::Vec3<HACD::Real>> hull_points(hacd.GetNPointsCH(c));
-    std::vector<HACD::Vec3<long>> hull_triangles(hacd.GetNTrianglesCH(c));
-    hacd.GetCH(c, hull_points.data(), hull_triangles.data());
-    ConvexPart part;
-    for (const auto& p : hull_points) part.points_m.emplace_back(p.X(), p.Y(), p.Z());
-    parts.push_back(std::move(part));
+  std::vector<std::vector<std::size_t>> clusters(hacd.GetNClusters());
+  const long* partition = hacd.GetPartition();
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+    clusters[static_cast<std::size_t>(partition[t])].push_back(t);
   }
-  return parts;
+  return clusters;
+}
+
+std::vector<Eigen::Vector3d> cluster_points(const TriangleMesh& mesh,
+                                            const std::vector<std::size_t>& cluster) {
+  std::vector<std::uint32_t> indices;
+  for (std::size_t t : cluster) {
+    indices.insert(indices.end(), mesh.triangles[t].begin(), mesh.triangles[t].end());
+  }
+  std::sort(indices.begin(), indices.end());
+  indices.erase(std::unique(indices.begin(), indices.end()), indices.end());
+  std::vector<Eigen::Vector3d> points;
+  for (std::uint32_t i : indices) points.push_back(mesh.vertices_m[i]);
+  return points;
+}
+
+double triangle_area_m2(const TriangleMesh& mesh, std::size_t t) {
+  const auto& [a, b, c] = mesh.triangles[t];
+  return 0.5 * (mesh.vertices_m[b] - mesh.vertices_m[a])
+                   .cross(mesh.vertices_m[c] - mesh.vertices_m[a])
+                   .norm();
+}
+
+double hull_area_m2(const BulletHull& hull) {
+  double area = 0.0;
+  for (const std::vector<int>& loop : hull.faces) {
+    Eigen::Vector3d n = Eigen::Vector3d::Zero();  // Newell: twice the polygon's vector area
+    for (std::size_t k = 0; k < loop.size(); ++k) {
+      n += hull.vertices[loop[k]].cross(hull.vertices[loop[(k + 1) % loop.size()]]);
+    }
+    area += 0.5 * n.norm();
+  }
+  return area;
+}
+
+// True if the hull of a cluster has much more surface than the cluster itself: then the hull
+// bridges empty space, like the disc spanned by a cup's whole rim, which HACD's concavity
+// misses when the rim is flat. A convex patch's hull has at most about twice its area
+// (the patch plus the cap that closes it).
+bool bridges_a_gap(const TriangleMesh& mesh, const std::vector<std::size_t>& cluster,
+                   const BulletHull& hull) {
+  double cluster_area_m2 = 0.0;
+  for (std::size_t t : cluster) cluster_area_m2 += triangle_area_m2(mesh, t);
+  return hull_area_m2(hull) > kMaxHullToSurfaceArea * cluster_area_m2;
+}
+
+// The cluster's triangles on either side of the plane through their area-weighted centroid
+// across the direction in which they spread most.
+std::array<std::vector<std::size_t>, 2> split_cluster(const TriangleMesh& mesh,
+                                                      const std::vector<std::size_t>& cluster) {
+  std::vector<Eigen::Vector3d> centroids;
+  std::vector<double> weights;
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  double total = 0.0;
+  for (std::size_t t : cluster) {
+    const auto& [a, b, c] = mesh.triangles[t];
+    centroids.push_back((mesh.vertices_m[a] + mesh.vertices_m[b] + mesh.vertices_m[c]) / 3.0);
+    weights.push_back(triangle_area_m2(mesh, t));
+    mean += weights.back() * centroids.back();
+    total += weights.back();
+  }
+  mean /= total;
+  Eigen::Matrix3d spread = Eigen::Matrix3d::Zero();
+  for (std::size_t i = 0; i < centroids.size(); ++i) {
+    spread += weights[i] * (centroids[i] - mean) * (centroids[i] - mean).transpose();
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(spread);
+  const Eigen::Vector3d axis = solver.eigenvectors().col(2);  // largest spread
+  std::array<std::vector<std::size_t>, 2> halves;
+  for (std::size_t i = 0; i < cluster.size(); ++i) {
+    halves[axis.dot(centroids[i] - mean) < 0.0 ? 0 : 1].push_back(cluster[i]);
+  }
+  return halves;
+}
+
+// Appends the part of `cluster`, or the parts of its halves if its hull bridges a gap: the
+// hull of the cluster's vertices, limited to `max_vertices`. A planar cluster (a flat face)
+// becomes a slab, its polygon extruded by `flat_thickness_m` into the solid, so that every
+// part has a volume.
+void add_parts(const TriangleMesh& mesh, const std::vector<std::size_t>& cluster,
+               std::size_t max_vertices, double flat_thickness_m, std::vector<ConvexPart>& parts) {
+  const BulletHull hull = bullet_hull(cluster_points(mesh, cluster));
+  if (cluster.size() > 1 && bridges_a_gap(mesh, cluster, hull)) {
+    const auto halves = split_cluster(mesh, cluster);
+    if (!halves[0].empty() && !halves[1].empty()) {
+      for (const auto& half : halves) add_parts(mesh, half, max_vertices, flat_thickness_m, parts);
+      return;
+    }
+  }
+  ConvexPart part;
+  if (!is_flat(hull.vertices)) {
+    part.points_m = limit_vertices(hull.vertices, max_vertices);
+  } else {
+    Eigen::Vector3d outward = Eigen::Vector3d::Zero();
+    for (std::size_t t : cluster) {
+      const auto& [a, b, c] = mesh.triangles[t];
+      outward +=
+          (mesh.vertices_m[b] - mesh.vertices_m[a]).cross(mesh.vertices_m[c] - mesh.vertices_m[a]);
+    }
+    // The polygon and its copy moved inwards: a slab, simplified like any other hull.
+    const Eigen::Vector3d inward = -flat_thickness_m * outward.normalized();
+    std::vector<Eigen::Vector3d> slab = hull.vertices;
+    for (const Eigen::Vector3d& v : hull.vertices) slab.push_back(v + inward);
+    part.points_m = limit_vertices(bullet_hull(slab).vertices, max_vertices);
+  }
+  parts.push_back(std::move(part));
 }
 
 }  // namespace
@@ -232,23 +332,22 @@ void DecompositionSettings::validate() const {
     add("max_hull_vertices = " + std::to_string(max_hull_vertices) + " (expected >= 4)");
   }
   if (decimated_triangles != 0 && decimated_triangles < 4) {
-    add("decimated_triangles = " + std::to_string(decimated_triangles) +
-        " (expected 0 or >= 4)");
+    add("decimated_triangles = " + std::to_string(decimated_triangles) + " (expected 0 or >= 4)");
   }
   if (!problems.empty()) throw std::invalid_argument("DecompositionSettings: " + problems);
 }
 
 std::vector<Eigen::Vector3d> convex_hull_points(const TriangleMesh& mesh, int max_vertices) {
   if (max_vertices < 4) {
-    throw std::invalid_argument("convex_hull_points: max_vertices = " +
-                                std::to_string(max_vertices) + " (expected >= 4)");
+    throw std::invalid_argument(
+        "convex_hull_points: max_vertices = " + std::to_string(max_vertices) + " (expected >= 4)");
   }
   if (mesh.vertices_m.size() < 4) {
     throw std::invalid_argument("convex_hull_points: the mesh has " +
                                 std::to_string(mesh.vertices_m.size()) +
                                 " vertices (expected >= 4)");
   }
-  return limit_vertices(exact_hull(mesh.vertices_m).vertices,
+  return limit_vertices(bullet_hull(mesh.vertices_m).vertices,
                         static_cast<std::size_t>(max_vertices));
 }
 
@@ -258,19 +357,23 @@ std::vector<ConvexPart> decompose_convex(const TriangleMesh& mesh,
   if (mesh.triangles.empty()) {
     throw std::invalid_argument("decompose_convex: the mesh has no triangles");
   }
-  const bool decimate = settings.decimated_triangles > 0 &&
-                        mesh.triangles.size() > static_cast<std::size_t>(settings.decimated_triangles);
+  const bool decimate =
+      settings.decimated_triangles > 0 &&
+      mesh.triangles.size() > static_cast<std::size_t>(settings.decimated_triangles);
   const TriangleMesh input =
-      decimate ? decimate_mesh(mesh, static_cast<std::size_t>(settings.decimated_triangles))
-               : mesh;
+      decimate ? decimate_mesh(mesh, static_cast<std::size_t>(settings.decimated_triangles)) : mesh;
   const double concavity = settings.max_concavity_m * 2.0 * kHacdScale / diagonal_m(input);
-  std::vector<ConvexPart> parts = run_hacd(input, 1, concavity, settings.max_hull_vertices);
-  if (std::getenv("HACD_DEBUG")) fprintf(stderr, "first run %zu clusters\n", parts.size());
-  if (parts.size() > static_cast<std::size_t>(settings.max_parts)) {
+  std::vector<std::vector<std::size_t>> clusters = run_hacd(input, 1, concavity);
+  if (clusters.size() > static_cast<std::size_t>(settings.max_parts)) {
     // HACD's merge order does not depend on its thresholds, so this run continues the same
     // merges past the concavity bound until max_parts clusters are left.
-    parts = run_hacd(input, static_cast<std::size_t>(settings.max_parts),
-                     std::numeric_limits<double>::max(), settings.max_hull_vertices);
+    clusters = run_hacd(input, static_cast<std::size_t>(settings.max_parts),
+                        std::numeric_limits<double>::max());
+  }
+  std::vector<ConvexPart> parts;
+  for (const auto& cluster : clusters) {
+    add_parts(input, cluster, static_cast<std::size_t>(settings.max_hull_vertices),
+              kFlatPartThickness * settings.max_concavity_m, parts);
   }
   return parts;
 }
@@ -280,18 +383,39 @@ TriangleMesh convex_hull_mesh(const std::vector<Eigen::Vector3d>& points_m) {
     throw std::invalid_argument("convex_hull_mesh: " + std::to_string(points_m.size()) +
                                 " points (expected >= 4)");
   }
-  const ExactHull hull = exact_hull(points_m);
-  if (hull.vertices.size() < 4) {
-    throw std::invalid_argument("convex_hull_mesh: the points are flat (hull of " +
-                                std::to_string(hull.vertices.size()) + " vertices)");
+  const BulletHull hull = bullet_hull(points_m);
+  if (is_flat(hull.vertices)) {
+    throw std::invalid_argument("convex_hull_mesh: the " + std::to_string(points_m.size()) +
+                                " points are flat (they span no volume)");
   }
   TriangleMesh mesh;
   mesh.vertices_m = hull.vertices;
-  for (const std::vector<int>& loop : hull.faces) {  // fan-triangulate each planar face
-    for (std::size_t k = 1; k + 1 < loop.size(); ++k) {
-      mesh.triangles.push_back({static_cast<std::uint32_t>(loop[0]),
-                                static_cast<std::uint32_t>(loop[k]),
-                                static_cast<std::uint32_t>(loop[k + 1])});
+  for (const std::vector<int>& loop : hull.faces) {
+    // Fan-triangulate each (convex, planar) face from the corner whose fan has the best worst
+    // triangle: runs of nearly collinear corners then give no slivers.
+    const std::size_t n = loop.size();
+    auto sine = [&](int a, int b, int c) {
+      const Eigen::Vector3d ab = hull.vertices[b] - hull.vertices[a];
+      const Eigen::Vector3d ac = hull.vertices[c] - hull.vertices[a];
+      return ab.cross(ac).norm() / (ab.norm() * ac.norm());
+    };
+    std::size_t apex = 0;
+    double best = -1.0;
+    for (std::size_t start = 0; start < n; ++start) {
+      double worst = std::numeric_limits<double>::infinity();
+      for (std::size_t k = 1; k + 1 < n; ++k) {
+        worst =
+            std::min(worst, sine(loop[start], loop[(start + k) % n], loop[(start + k + 1) % n]));
+      }
+      if (worst > best) {
+        best = worst;
+        apex = start;
+      }
+    }
+    for (std::size_t k = 1; k + 1 < n; ++k) {
+      mesh.triangles.push_back({static_cast<std::uint32_t>(loop[apex]),
+                                static_cast<std::uint32_t>(loop[(apex + k) % n]),
+                                static_cast<std::uint32_t>(loop[(apex + k + 1) % n])});
     }
   }
   if (signed_volume_m3(mesh) < 0.0) {
@@ -303,9 +427,11 @@ TriangleMesh convex_hull_mesh(const std::vector<Eigen::Vector3d>& points_m) {
 bool convex_hull_contains(const TriangleMesh& hull, const Eigen::Vector3d& p_m, double margin_m) {
   for (const auto& t : hull.triangles) {
     const Eigen::Vector3d& a = hull.vertices_m[t[0]];
-    const Eigen::Vector3d n = (hull.vertices_m[t[1]] - a).cross(hull.vertices_m[t[2]] - a);
+    const Eigen::Vector3d ab = hull.vertices_m[t[1]] - a;
+    const Eigen::Vector3d ac = hull.vertices_m[t[2]] - a;
+    const Eigen::Vector3d n = ab.cross(ac);
     const double length = n.norm();
-    if (length == 0.0) continue;
+    if (length <= kSliverSine * ab.norm() * ac.norm()) continue;  // its plane is ill-defined
     if (n.dot(p_m - a) / length > margin_m) return false;
   }
   return true;

@@ -16,8 +16,8 @@ namespace {
 
 // Volume integrals of the solid, with coordinates taken relative to a reference point.
 struct Moments {
-  double volume = 0.0;                             // integral of 1 dV
-  Eigen::Vector3d first = Eigen::Vector3d::Zero();  // integral of x dV
+  double volume = 0.0;                               // integral of 1 dV
+  Eigen::Vector3d first = Eigen::Vector3d::Zero();   // integral of x dV
   Eigen::Matrix3d second = Eigen::Matrix3d::Zero();  // integral of x x^T dV (covariance)
 };
 
@@ -58,8 +58,8 @@ MassProperties compute_mass_properties(const TriangleMesh& mesh, double mass_kg)
   if (const EdgeDefects d = find_edge_defects(mesh);
       mesh.triangles.empty() || d.boundary + d.non_manifold + d.misoriented > 0) {
     throw InputError("mass properties: the mesh (" + std::to_string(mesh.triangles.size()) +
-                     " triangles) is not closed: " + std::to_string(d.boundary) +
-                     " boundary, " + std::to_string(d.non_manifold) + " non-manifold, " +
+                     " triangles) is not closed: " + std::to_string(d.boundary) + " boundary, " +
+                     std::to_string(d.non_manifold) + " non-manifold, " +
                      std::to_string(d.misoriented) +
                      " inconsistently wound edge(s); expected a closed surface");
   }
@@ -81,8 +81,8 @@ MassProperties compute_mass_properties(const TriangleMesh& mesh, double mass_kg)
   const double density_kg_m3 = mass_kg / m.volume;
   const Eigen::Matrix3d covariance_com =
       m.second - m.volume * com_from_reference * com_from_reference.transpose();
-  Eigen::Matrix3d inertia = density_kg_m3 * (covariance_com.trace() * Eigen::Matrix3d::Identity() -
-                                             covariance_com);
+  Eigen::Matrix3d inertia =
+      density_kg_m3 * (covariance_com.trace() * Eigen::Matrix3d::Identity() - covariance_com);
   p.inertia_com_kgm2 = 0.5 * (inertia + inertia.transpose());  // exactly symmetric
 
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(p.inertia_com_kgm2);

@@ -172,8 +172,7 @@ class Decimator {
     const std::vector<Index> na = neighbours(a);
     const std::vector<Index> nb = neighbours(b);
     std::vector<Index> common;
-    std::set_intersection(na.begin(), na.end(), nb.begin(), nb.end(),
-                          std::back_inserter(common));
+    std::set_intersection(na.begin(), na.end(), nb.begin(), nb.end(), std::back_inserter(common));
     int shared_faces = 0;
     for (Index f : vertex_faces_[a]) {
       const Face& face = faces_[f];
@@ -189,7 +188,7 @@ class Decimator {
         const Face& face = faces_[f];
         const bool has_a = std::find(face.begin(), face.end(), a) != face.end();
         const bool has_b = std::find(face.begin(), face.end(), b) != face.end();
-        if (has_a && has_b) continue;  // removed by the collapse
+        if (has_a && has_b) continue;   // removed by the collapse
         if (v == a && has_b) continue;  // visited from b
         std::array<Eigen::Vector3d, 3> before_p;
         std::array<Eigen::Vector3d, 3> after_p;
@@ -272,6 +271,7 @@ class Decimator {
 }  // namespace
 
 TriangleMesh decimate_mesh(const TriangleMesh& mesh, std::size_t target_triangles) {
+  if (mesh.triangles.size() <= target_triangles) return mesh;
   return Decimator(mesh).run(target_triangles);
 }
 

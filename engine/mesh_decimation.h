@@ -15,10 +15,9 @@
 
 namespace griplab::engine {
 
-/// `mesh` with at most `target_triangles` triangles, or fewer collapses when no valid one is
-/// left (then it has more). Returns the mesh unchanged (compacted) if it is already small
-/// enough. Deterministic: the same input gives the same output. Vertices unused by any
-/// triangle are dropped.
+/// `mesh` simplified to at most `target_triangles` triangles (more only if no valid collapse
+/// is left), with the vertices unused by any triangle dropped; `mesh` itself if it has at
+/// most `target_triangles` already. Deterministic: the same input gives the same output.
 [[nodiscard]] TriangleMesh decimate_mesh(const TriangleMesh& mesh, std::size_t target_triangles);
 
 }  // namespace griplab::engine

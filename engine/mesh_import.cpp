@@ -3,17 +3,17 @@
 #include "engine/input_error.h"
 #include "engine/mass_properties.h"
 
-#include <assimp/Importer.hpp>
 #include <assimp/config.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
+#include <assimp/Importer.hpp>
 
 #include <Eigen/Geometry>
 
 #include <algorithm>
 #include <array>
-#include <cmath>
 #include <cctype>
+#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <map>
@@ -33,7 +33,7 @@ constexpr double kDegenerateAreaRatio = 1e-12;
 // A closed mesh must enclose more than this fraction of its bounding box volume.
 constexpr double kMinVolumeFraction = 1e-12;
 
-constexpr std::array<const char*, 6> kSupportedExtensions = {".obj", ".stl", ".ply",
+constexpr std::array<const char*, 6> kSupportedExtensions = {".obj",  ".stl", ".ply",
                                                              ".gltf", ".glb", ".dae"};
 
 std::string describe(const std::filesystem::path& file) {
@@ -59,8 +59,8 @@ std::string format_vector(const Eigen::Vector3d& v) {
 
 Eigen::Matrix4d to_eigen(const aiMatrix4x4& m) {
   Eigen::Matrix4d out;
-  out << m.a1, m.a2, m.a3, m.a4, m.b1, m.b2, m.b3, m.b4, m.c1, m.c2, m.c3, m.c4, m.d1, m.d2,
-      m.d3, m.d4;
+  out << m.a1, m.a2, m.a3, m.a4, m.b1, m.b2, m.b3, m.b4, m.c1, m.c2, m.c3, m.c4, m.d1, m.d2, m.d3,
+      m.d4;
   return out;
 }
 
@@ -185,15 +185,13 @@ const aiScene& read_scene(Assimp::Importer& importer, const std::filesystem::pat
   }
   // Only positions matter: dropping normals, UVs and colours lets JoinIdenticalVertices weld
   // by position (STL, for instance, gives every corner one normal per facet).
-  importer.SetPropertyInteger(AI_CONFIG_PP_RVC_FLAGS,
-                              aiComponent_NORMALS | aiComponent_TANGENTS_AND_BITANGENTS |
-                                  aiComponent_COLORS | aiComponent_TEXCOORDS |
-                                  aiComponent_BONEWEIGHTS | aiComponent_ANIMATIONS |
-                                  aiComponent_TEXTURES | aiComponent_LIGHTS |
-                                  aiComponent_CAMERAS | aiComponent_MATERIALS);
-  scene = importer.ApplyPostProcessing(aiProcess_ValidateDataStructure |
-                                       aiProcess_RemoveComponent | aiProcess_Triangulate |
-                                       aiProcess_JoinIdenticalVertices);
+  importer.SetPropertyInteger(
+      AI_CONFIG_PP_RVC_FLAGS,
+      aiComponent_NORMALS | aiComponent_TANGENTS_AND_BITANGENTS | aiComponent_COLORS |
+          aiComponent_TEXCOORDS | aiComponent_BONEWEIGHTS | aiComponent_ANIMATIONS |
+          aiComponent_TEXTURES | aiComponent_LIGHTS | aiComponent_CAMERAS | aiComponent_MATERIALS);
+  scene = importer.ApplyPostProcessing(aiProcess_ValidateDataStructure | aiProcess_RemoveComponent |
+                                       aiProcess_Triangulate | aiProcess_JoinIdenticalVertices);
   if (scene == nullptr || scene->mRootNode == nullptr) fail_unreadable(file, importer);
   return *scene;
 }
@@ -237,8 +235,7 @@ void check_extent(const std::filesystem::path& file, const TriangleMesh& mesh,
   const UnitGuess guess = guess_unit(largest_m / options.scale_to_m, options);
   if (guess.name != nullptr && guess.scale_to_m != options.scale_to_m) {
     out << " If the file is in " << guess.name << ", scale_to_m = " << guess.scale_to_m
-        << " makes the largest side " << largest_m / options.scale_to_m * guess.scale_to_m
-        << " m.";
+        << " makes the largest side " << largest_m / options.scale_to_m * guess.scale_to_m << " m.";
   }
   fail(file, out.str());
 }
@@ -307,8 +304,8 @@ void MeshImportOptions::validate() const {
     add("min_extent_m = " + std::to_string(min_extent_m) + " (expected > 0)");
   }
   if (!(std::isfinite(max_extent_m) && max_extent_m >= min_extent_m)) {
-    add("max_extent_m = " + std::to_string(max_extent_m) + " (expected >= min_extent_m = " +
-        std::to_string(min_extent_m) + ")");
+    add("max_extent_m = " + std::to_string(max_extent_m) +
+        " (expected >= min_extent_m = " + std::to_string(min_extent_m) + ")");
   }
   if (!problems.empty()) throw std::invalid_argument("MeshImportOptions: " + problems);
 }
@@ -351,8 +348,8 @@ TriangleMesh load_mesh(const std::filesystem::path& file, const MeshImportOption
   const std::string ext = lower_extension(file);
   if (std::find(kSupportedExtensions.begin(), kSupportedExtensions.end(), ext) ==
       kSupportedExtensions.end()) {
-    fail(file, "unsupported format '" + ext +
-                   "'; expected one of .obj, .stl, .ply, .gltf, .glb, .dae");
+    fail(file,
+         "unsupported format '" + ext + "'; expected one of .obj, .stl, .ply, .gltf, .glb, .dae");
   }
 
   Assimp::Importer importer;
@@ -369,7 +366,8 @@ TriangleMesh load_mesh(const std::filesystem::path& file, const MeshImportOption
                    " point/line primitive(s)); expected a surface made of triangles");
   }
   if (collector.non_finite() > 0) {
-    fail(file, std::to_string(collector.non_finite()) + " vertex(es) are not finite, the first is " +
+    fail(file, std::to_string(collector.non_finite()) +
+                   " vertex(es) are not finite, the first is " +
                    format_vector(collector.first_non_finite()) +
                    " in file units; expected finite coordinates");
   }

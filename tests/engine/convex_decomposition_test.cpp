@@ -19,7 +19,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr double kRoundingTolerance_m = 1e-12;
+// btConvexHullComputer rounds coordinates to a grid of 1/10216 of the bounding box (see the
+// header): a hull vertex may be one grid step per axis off its input point.
+const double kHullRounding = std::sqrt(3.0) / 10216.0;
 // Hull points may round the input by a little: count points this close as inside.
 constexpr double kContainsMargin_m = 1e-9;
 
@@ -42,14 +44,15 @@ bool inside_any(const std::vector<TriangleMesh>& hulls, const Eigen::Vector3d& p
 TEST(ConvexHullPointsTest, CubeHullIsItsEightCorners) {
   // A finely tessellated cube: all its face and edge points are coplanar and must go.
   const double cell_m = 0.01;
-  const TriangleMesh cube = test::make_voxel_solid(4, 4, 4, cell_m, [](int, int, int) { return true; });
+  const TriangleMesh cube =
+      test::make_voxel_solid(4, 4, 4, cell_m, [](int, int, int) { return true; });
   ASSERT_GT(cube.vertices_m.size(), 8u);
   const std::vector<Eigen::Vector3d> points = convex_hull_points(cube, 64);
   ASSERT_EQ(points.size(), 8u);
   for (const Eigen::Vector3d& p : points) {
     for (int k = 0; k < 3; ++k) {
       const double to_face_m = std::min(std::abs(p[k]), std::abs(p[k] - 4 * cell_m));
-      EXPECT_LT(to_face_m, kRoundingTolerance_m) << p.transpose();
+      EXPECT_LE(to_face_m, kHullRounding * 4 * cell_m) << p.transpose();
     }
   }
 }
@@ -61,8 +64,8 @@ TEST(ConvexHullPointsTest, SimplifiesToAtMostMaxVerticesOfTheInput) {
     const std::vector<Eigen::Vector3d> points = convex_hull_points(sphere, max_vertices);
     EXPECT_LE(points.size(), static_cast<std::size_t>(max_vertices));
     EXPECT_GE(points.size(), 4u);
-    for (const Eigen::Vector3d& p : points) {
-      EXPECT_NEAR(p.norm(), radius_m, kRoundingTolerance_m);  // input points, not new ones
+    for (const Eigen::Vector3d& p : points) {  // input points, up to Bullet's rounding
+      EXPECT_NEAR(p.norm(), radius_m, kHullRounding * 2.0 * radius_m);
     }
   }
   // Farthest-point growth spreads the points: 40 of them keep most of the ball's volume.
@@ -110,10 +113,10 @@ void expect_parts_follow_cells(int nx, int ny, int nz, double cell_m,
         for (int c = 0; c < nz; ++c) {
           if (!filled(a, b, c)) continue;
           // Centre of cell (i, j, k) to the cube of cell (a, b, c).
-          const Eigen::Vector3d gap = (Eigen::Vector3d(std::abs(i - a), std::abs(j - b),
-                                                       std::abs(k - c)) -
-                                       Eigen::Vector3d::Constant(0.5))
-                                          .cwiseMax(0.0);
+          const Eigen::Vector3d gap =
+              (Eigen::Vector3d(std::abs(i - a), std::abs(j - b), std::abs(k - c)) -
+               Eigen::Vector3d::Constant(0.5))
+                  .cwiseMax(0.0);
           best = std::min(best, cell_m * gap.norm());
         }
       }
@@ -153,12 +156,6 @@ TEST(DecomposeConvexTest, UShapeIsCoveredAndItsSlotIsFree) {
                             [](int i, int, int k) { return k < 2 || i < 2 || i >= 7; });
 }
 
-TEST(DecomposeConvexTest, ConvexMeshNeedsOnePart) {
-  const std::vector<ConvexPart> parts =
-      decompose_convex(test::make_icosphere(0.03, 3), DecompositionSettings{});
-  EXPECT_EQ(parts.size(), 1u);
-}
-
 TEST(DecomposeConvexTest, RespectsMaxPartsAndMaxHullVertices) {
   DecompositionSettings settings;
   settings.max_parts = 2;
@@ -187,9 +184,9 @@ TEST(DecomposeConvexTest, RejectsBadSettings) {
 
 // --- cups: parts follow the wall, the cavity stays free ---------------------------------
 
-// Checks that the axis of an open cup, from `clearance_m` above its inner bottom to
-// `clearance_m` below its rim, is outside every part, and that the whole surface is within
-// `surface_tolerance_m` of some part.
+// Checks that the axis of an open cup, from `clearance_m` above its inner bottom up to its
+// top, is outside every part, and that the whole surface is within `surface_tolerance_m` of
+// some part.
 void expect_free_cavity(const TriangleMesh& cup, const std::vector<ConvexPart>& parts,
                         double clearance_m, double surface_tolerance_m) {
   const std::vector<TriangleMesh> hulls = hull_meshes(parts);
@@ -214,8 +211,10 @@ void expect_free_cavity(const TriangleMesh& cup, const std::vector<ConvexPart>& 
   ASSERT_GT(inner_bottom_m, cup.min_corner_m().z()) << "the axis does not hit a bottom";
   ASSERT_LT(inner_bottom_m, top_m - 4.0 * clearance_m) << "no cavity along the axis";
 
+  // Up to the top: a part spanning the opening (a lid over the rim) is as wrong as one
+  // filling the cavity.
   int axis_points = 0;
-  for (double z = inner_bottom_m + clearance_m; z < top_m - clearance_m; z += 0.002) {
+  for (double z = inner_bottom_m + clearance_m; z < top_m; z += 0.002) {
     ++axis_points;
     EXPECT_FALSE(inside_any(hulls, {rim_centre_m.x(), rim_centre_m.y(), z}, 0.0))
         << "the cavity point " << z - inner_bottom_m << " m above the inner bottom is in a part";

@@ -3,8 +3,8 @@
 #include "engine/input_error.h"
 #include "tests/engine/test_shapes.h"
 
-#include <Eigen/Geometry>
 #include <gtest/gtest.h>
+#include <Eigen/Geometry>
 
 #include <algorithm>
 #include <cmath>
@@ -74,15 +74,15 @@ TEST(MassPropertiesTest, RotatedAndTranslatedBox) {
   const Eigen::Matrix3d box = box_inertia(mass_kg, size_m);
   const double inertia_scale = box.maxCoeff();
   EXPECT_LT((p.com_m - t_m).norm(), kRoundingTolerance);
-  expect_matrix_near(p.inertia_com_kgm2, R * box * R.transpose(), kRoundingTolerance * inertia_scale);
+  expect_matrix_near(p.inertia_com_kgm2, R * box * R.transpose(),
+                     kRoundingTolerance * inertia_scale);
   // The principal axes are the box's axes (up to sign), in ascending order of moment: z, y, x.
   for (int k = 0; k < 3; ++k) {
     EXPECT_NEAR(std::abs(p.principal_axes_M.col(k).dot(R.col(2 - k))), 1.0, 1e-9) << k;
   }
   EXPECT_NEAR(p.principal_axes_M.determinant(), 1.0, kRoundingTolerance);
-  const Eigen::Matrix3d reassembled = p.principal_axes_M *
-                                      p.principal_moments_kgm2.asDiagonal() *
-                                      p.principal_axes_M.transpose();
+  const Eigen::Matrix3d reassembled =
+      p.principal_axes_M * p.principal_moments_kgm2.asDiagonal() * p.principal_axes_M.transpose();
   expect_matrix_near(reassembled, p.inertia_com_kgm2, kRoundingTolerance * inertia_scale);
 }
 
@@ -122,8 +122,8 @@ TEST(MassPropertiesTest, TessellatedSphereWithinItsDiscretizationError) {
 TEST(MassPropertiesTest, CentreOfMassOfAnLShape) {
   // An L in the x-z plane, 1 cm cells: a 4 x 1 x 1 foot plus a 1 x 1 x 3 post on its left end.
   const double cell_m = 0.01;
-  const TriangleMesh l_shape = test::make_voxel_solid(
-      4, 1, 4, cell_m, [](int i, int, int k) { return k == 0 || i == 0; });
+  const TriangleMesh l_shape =
+      test::make_voxel_solid(4, 1, 4, cell_m, [](int i, int, int k) { return k == 0 || i == 0; });
   const double mass_kg = 1.4;
   const MassProperties p = compute_mass_properties(l_shape, mass_kg);
 

@@ -4,9 +4,9 @@
 #include "engine/mass_properties.h"
 #include "tests/engine/test_shapes.h"
 
-#include <assimp/Exporter.hpp>
 #include <assimp/material.h>
 #include <assimp/scene.h>
+#include <assimp/Exporter.hpp>
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -69,9 +69,9 @@ std::unique_ptr<aiScene> make_scene(const TriangleMesh& mesh,
                                     const std::vector<Eigen::Vector3d>& node_offsets_m) {
   auto scene = std::make_unique<aiScene>();
   scene->mNumMaterials = 1;
-  scene->mMaterials = new aiMaterial*[1]{new aiMaterial()};
+  scene->mMaterials = new aiMaterial* [1] { new aiMaterial() };
   scene->mNumMeshes = 1;
-  scene->mMeshes = new aiMesh*[1]{new aiMesh()};
+  scene->mMeshes = new aiMesh* [1] { new aiMesh() };
   aiMesh& m = *scene->mMeshes[0];
   m.mPrimitiveTypes = aiPrimitiveType_TRIANGLE;
   m.mMaterialIndex = 0;
@@ -86,8 +86,8 @@ std::unique_ptr<aiScene> make_scene(const TriangleMesh& mesh,
   m.mFaces = new aiFace[m.mNumFaces];
   for (unsigned f = 0; f < m.mNumFaces; ++f) {
     m.mFaces[f].mNumIndices = 3;
-    m.mFaces[f].mIndices = new unsigned[3]{mesh.triangles[f][0], mesh.triangles[f][1],
-                                           mesh.triangles[f][2]};
+    m.mFaces[f].mIndices =
+        new unsigned[3]{mesh.triangles[f][0], mesh.triangles[f][1], mesh.triangles[f][2]};
   }
   scene->mRootNode = new aiNode("root");
   aiNode& root = *scene->mRootNode;
@@ -118,8 +118,7 @@ struct Format {
   const char* extension;
 };
 
-class MeshImportFormatTest : public MeshImportTest,
-                             public ::testing::WithParamInterface<Format> {};
+class MeshImportFormatTest : public MeshImportTest, public ::testing::WithParamInterface<Format> {};
 
 TEST_P(MeshImportFormatTest, ExportedBoxLoadsWithItsCountsAndBounds) {
   const Format format = GetParam();
@@ -144,7 +143,9 @@ INSTANTIATE_TEST_SUITE_P(Formats, MeshImportFormatTest,
                                            Format{"stlb", "stl"}, Format{"ply", "ply"},
                                            Format{"plyb", "ply"}, Format{"gltf2", "gltf"},
                                            Format{"glb2", "glb"}, Format{"collada", "dae"}),
-                         [](const auto& param_info) { return std::string(param_info.param.exporter_id); });
+                         [](const auto& param_info) {
+                           return std::string(param_info.param.exporter_id);
+                         });
 
 TEST_F(MeshImportTest, MergesMeshesWithTheirNodeTransforms) {
   const Eigen::Vector3d offset_m(0.1, 0.0, 0.0);
@@ -166,16 +167,16 @@ const std::string kTetrahedronFaces = "f 1 3 2\nf 1 2 4\nf 2 3 4\nf 3 1 4\n";
 
 TEST_F(MeshImportTest, WeldsASurfaceSplitIntoSeveralObjects) {
   // OBJ objects get separate meshes with their own vertex copies; welding closes the seam.
-  const fs::path path = write("split.obj", kTetrahedronVertices + "o a\nf 1 3 2\nf 1 2 4\n" +
-                                               "o b\nf 2 3 4\nf 3 1 4\n");
+  const fs::path path = write(
+      "split.obj", kTetrahedronVertices + "o a\nf 1 3 2\nf 1 2 4\n" + "o b\nf 2 3 4\nf 3 1 4\n");
   const TriangleMesh mesh = load_mesh(path);
   EXPECT_EQ(mesh.vertices_m.size(), 4u);
   EXPECT_TRUE(is_closed(mesh));
 }
 
 TEST_F(MeshImportTest, AppliesScaleToMetres) {
-  const fs::path path = write("tetra_mm.obj",
-                              "v 0 0 0\nv 10 0 0\nv 0 10 0\nv 0 0 10\n" + kTetrahedronFaces);
+  const fs::path path =
+      write("tetra_mm.obj", "v 0 0 0\nv 10 0 0\nv 0 10 0\nv 0 0 10\n" + kTetrahedronFaces);
   MeshImportOptions options;
   options.scale_to_m = 0.001;
   const TriangleMesh mesh = load_mesh(path, options);
@@ -183,8 +184,8 @@ TEST_F(MeshImportTest, AppliesScaleToMetres) {
 }
 
 TEST_F(MeshImportTest, TurnsAnInsideOutMeshOutward) {
-  const fs::path path = write("inverted.obj", kTetrahedronVertices +
-                                                  "f 1 2 3\nf 1 4 2\nf 2 4 3\nf 3 4 1\n");
+  const fs::path path =
+      write("inverted.obj", kTetrahedronVertices + "f 1 2 3\nf 1 4 2\nf 2 4 3\nf 3 4 1\n");
   const TriangleMesh mesh = load_mesh(path);
   const double volume_m3 = 1e-6 / 6.0;  // legs of 0.01 m
   EXPECT_NEAR(signed_volume_m3(mesh), volume_m3, kFloatRelativeTolerance * volume_m3);
@@ -243,9 +244,8 @@ TEST_F(MeshImportTest, NoFaces) {
 }
 
 TEST_F(MeshImportTest, NanVertex) {
-  const std::string message =
-      load_error(write("nan.obj", "v 0 0 0\nv 0.01 0 0\nv 0 nan 0\nv 0 0 0.01\n" +
-                                      kTetrahedronFaces));
+  const std::string message = load_error(
+      write("nan.obj", "v 0 0 0\nv 0.01 0 0\nv 0 nan 0\nv 0 0 0.01\n" + kTetrahedronFaces));
   EXPECT_NE(message.find("nan.obj"), std::string::npos) << message;
   EXPECT_NE(message.find("1 vertex(es) are not finite, the first is (0, nan, 0)"),
             std::string::npos)
@@ -258,8 +258,9 @@ TEST_F(MeshImportTest, DegenerateTriangle) {
       write("sliver.obj", kTetrahedronVertices + "v 0.02 0 0\n" + kTetrahedronFaces + "f 1 2 5\n"));
   EXPECT_NE(message.find("sliver.obj"), std::string::npos) << message;
   EXPECT_NE(message.find("1 degenerate (zero-area) triangle(s)"), std::string::npos) << message;
-  EXPECT_NE(message.find("the first is triangle 4 with corners (0, 0, 0), (0.01, 0, 0), (0.02, 0, 0)"),
-            std::string::npos)
+  EXPECT_NE(
+      message.find("the first is triangle 4 with corners (0, 0, 0), (0.01, 0, 0), (0.02, 0, 0)"),
+      std::string::npos)
       << message;
 }
 
@@ -276,9 +277,9 @@ TEST_F(MeshImportTest, OpenMesh) {
 
 TEST_F(MeshImportTest, NonManifoldEdge) {
   // Two tetrahedra sharing the edge 1-2: that edge has four triangles.
-  const std::string message = load_error(write(
-      "bowtie.obj", kTetrahedronVertices + "v 0.01 0.01 0\nv 0.01 0 -0.01\n" + kTetrahedronFaces +
-                        "f 1 2 6\nf 2 5 6\nf 5 1 6\nf 1 5 2\n"));
+  const std::string message = load_error(
+      write("bowtie.obj", kTetrahedronVertices + "v 0.01 0.01 0\nv 0.01 0 -0.01\n" +
+                              kTetrahedronFaces + "f 1 2 6\nf 2 5 6\nf 5 1 6\nf 1 5 2\n"));
   EXPECT_NE(message.find("bowtie.obj"), std::string::npos) << message;
   EXPECT_NE(message.find("1 non-manifold edge(s)"), std::string::npos) << message;
 }
@@ -292,8 +293,8 @@ TEST_F(MeshImportTest, InconsistentWinding) {
 
 TEST_F(MeshImportTest, ThousandTimesTooBigSuggestsMillimetres) {
   // A tetrahedron with 100 mm legs, written in millimetres and read as metres.
-  const std::string message = load_error(write(
-      "millimetres.obj", "v 0 0 0\nv 100 0 0\nv 0 100 0\nv 0 0 100\n" + kTetrahedronFaces));
+  const std::string message = load_error(
+      write("millimetres.obj", "v 0 0 0\nv 100 0 0\nv 0 100 0\nv 0 0 100\n" + kTetrahedronFaces));
   EXPECT_NE(message.find("millimetres.obj"), std::string::npos) << message;
   EXPECT_NE(message.find("after scale_to_m = 1 (largest side 100 m)"), std::string::npos)
       << message;
@@ -305,8 +306,8 @@ TEST_F(MeshImportTest, ThousandTimesTooBigSuggestsMillimetres) {
 TEST_F(MeshImportTest, TooSmallSuggestsMetres) {
   MeshImportOptions options;
   options.scale_to_m = 1e-3;  // a file in metres read as millimetres
-  const std::string message = load_error(
-      write("tiny.obj", kTetrahedronVertices + kTetrahedronFaces), options);
+  const std::string message =
+      load_error(write("tiny.obj", kTetrahedronVertices + kTetrahedronFaces), options);
   EXPECT_NE(message.find("tiny.obj"), std::string::npos) << message;
   EXPECT_NE(message.find("(largest side 1e-05 m)"), std::string::npos) << message;
   EXPECT_NE(message.find("in metres, scale_to_m = 1 makes the largest side 0.01 m"),
