@@ -26,7 +26,8 @@ constexpr double kMinAreaRatio = 1e-6;
 // edge midpoint; otherwise (nearly flat quadric) the best of the ends and midpoint is used.
 constexpr double kMaxTargetDistanceEdges = 1.0;
 
-// Squared distance to the planes of the triangles a vertex started with, as v^T Q v with
+// The area-weighted sum of squared distances to the planes of the original triangles around
+// a vertex (and, after collapses, around the vertices merged into it): v^T Q v with
 // v = (x, y, z, 1).
 using Quadric = Eigen::Matrix4d;
 

@@ -64,9 +64,9 @@ Eigen::Matrix4d to_eigen(const aiMatrix4x4& m) {
   return out;
 }
 
-// Collects the triangles of every mesh referenced below `node`, in `node_to_file` coordinates
-// scaled by `scale_to_m`, welding bit-identical positions (NaN never compares equal, so
-// non-finite vertices stay separate and are reported by index later).
+// Collects the triangles of every mesh referenced below a node, with the node transforms
+// applied and multiplied by `scale_to_m`, and welds bit-identical positions across meshes.
+// Non-finite vertices are counted (and never welded) so load_mesh can report them.
 class SceneCollector {
  public:
   explicit SceneCollector(double scale_to_m) : scale_to_m_(scale_to_m) {}

@@ -50,8 +50,10 @@ struct EdgeDefects {
 ///
 /// Throws griplab::InputError, with the file path in the message, when the file is missing,
 /// cannot be read or is not one of the formats above, has no triangles, has a non-finite
-/// vertex, has a largest bounding-box side outside [min_extent_m, max_extent_m], has
-/// degenerate (zero-area) triangles, or - with `require_closed` - is not closed.
+/// vertex, has a largest bounding-box side outside [min_extent_m, max_extent_m] (the message
+/// suggests the unit the file is probably in), has degenerate (zero-area) triangles, or -
+/// with `require_closed` - is not closed or encloses no volume. Throws std::invalid_argument
+/// for bad `options`.
 [[nodiscard]] TriangleMesh load_mesh(const std::filesystem::path& file,
                                      const MeshImportOptions& options = {});
 

@@ -22,6 +22,11 @@ foreach(folder engine policies experiments validation)
   endforeach()
 endforeach()
 
+# The mesh import test writes its input files with assimp's exporter.
+if(TARGET engine_mesh_import_test)
+  target_link_libraries(engine_mesh_import_test PRIVATE assimp::assimp)
+endif()
+
 find_package(benchmark QUIET)
 if(benchmark_FOUND)
   file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/*_bench.cpp)

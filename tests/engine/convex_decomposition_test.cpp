@@ -10,6 +10,7 @@
 #include <cmath>
 #include <filesystem>
 #include <functional>
+#include <numbers>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -22,7 +23,7 @@ namespace fs = std::filesystem;
 // btConvexHullComputer rounds coordinates to a grid of 1/10216 of the bounding box (see the
 // header): a hull vertex may be one grid step per axis off its input point.
 const double kHullRounding = std::sqrt(3.0) / 10216.0;
-// Hull points may round the input by a little: count points this close as inside.
+// Solid cell centres lie half a cell inside the surface; this margin only absorbs rounding.
 constexpr double kContainsMargin_m = 1e-9;
 
 std::vector<TriangleMesh> hull_meshes(const std::vector<ConvexPart>& parts) {
@@ -70,7 +71,7 @@ TEST(ConvexHullPointsTest, SimplifiesToAtMostMaxVerticesOfTheInput) {
   }
   // Farthest-point growth spreads the points: 40 of them keep most of the ball's volume.
   const double hull_volume_m3 = signed_volume_m3(convex_hull_mesh(convex_hull_points(sphere, 40)));
-  EXPECT_GT(hull_volume_m3, 0.8 * 4.0 / 3.0 * M_PI * std::pow(radius_m, 3));
+  EXPECT_GT(hull_volume_m3, 0.8 * 4.0 / 3.0 * std::numbers::pi * std::pow(radius_m, 3));
 }
 
 TEST(ConvexHullPointsTest, RejectsBadArguments) {
@@ -167,6 +168,15 @@ TEST(DecomposeConvexTest, RespectsMaxPartsAndMaxHullVertices) {
   for (const ConvexPart& part : parts) EXPECT_LE(part.points_m.size(), 8u);
 }
 
+TEST(DecomposeConvexTest, IsDeterministic) {
+  const TriangleMesh l_shape = test::make_voxel_solid(
+      8, 3, 8, 0.005, [](int i, int, int k) { return i < 3 || k < 3; });
+  const std::vector<ConvexPart> first = decompose_convex(l_shape, {});
+  const std::vector<ConvexPart> second = decompose_convex(l_shape, {});
+  ASSERT_EQ(first.size(), second.size());
+  for (std::size_t i = 0; i < first.size(); ++i) EXPECT_EQ(first[i].points_m, second[i].points_m);
+}
+
 TEST(DecomposeConvexTest, RejectsBadSettings) {
   DecompositionSettings settings;
   settings.max_parts = 0;
@@ -227,8 +237,10 @@ void expect_free_cavity(const TriangleMesh& cup, const std::vector<ConvexPart>& 
   EXPECT_EQ(uncovered, 0) << "of " << cup.vertices_m.size() << " surface vertices";
 }
 
-// Parts may stand off a curved wall by the concavity bound; 1 mm is what a pad would feel.
+// The cavity is checked from this high above the inner bottom: the bottom's parts may reach
+// up to the concavity bound (3 mm) into the cavity where the bottom curves into the wall.
 constexpr double kCavityClearance_m = 0.005;
+// Every surface vertex must lie within this of a part: about what a pad would feel.
 constexpr double kSurfaceTolerance_m = 0.001;
 
 TEST(DecomposeConvexTest, PaperCupPartsFollowTheWall) {

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <stdexcept>
 
 namespace griplab::engine {
@@ -105,7 +106,7 @@ TEST(MassPropertiesTest, TessellatedSphereWithinItsDiscretizationError) {
   ASSERT_LT(discretization_error, 0.01);  // the test is only meaningful for a fine mesh
 
   const MassProperties p = compute_mass_properties(sphere, mass_kg);
-  const double ball_volume_m3 = 4.0 / 3.0 * M_PI * std::pow(radius_m, 3);
+  const double ball_volume_m3 = 4.0 / 3.0 * std::numbers::pi * std::pow(radius_m, 3);
   const double ball_moment_kgm2 = 0.4 * mass_kg * radius_m * radius_m;
   EXPECT_LE(p.volume_m3, ball_volume_m3);
   EXPECT_GE(p.volume_m3, ball_volume_m3 * (1.0 - discretization_error));

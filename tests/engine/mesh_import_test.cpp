@@ -16,6 +16,7 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -117,6 +118,8 @@ struct Format {
   const char* exporter_id;
   const char* extension;
 };
+
+void PrintTo(const Format& format, std::ostream* out) { *out << format.exporter_id; }
 
 class MeshImportFormatTest : public MeshImportTest, public ::testing::WithParamInterface<Format> {};
 
