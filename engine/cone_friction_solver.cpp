@@ -1,8 +1,45 @@
 #include "engine/cone_friction_solver.h"
 
+#include <btBulletDynamicsCommon.h>
+
 #include <cmath>
 
 namespace griplab::engine {
+
+btScalar ConeFrictionSolver::solveGroup(btCollisionObject** bodies, int numBodies,
+                                        btPersistentManifold** manifolds, int numManifolds,
+                                        btTypedConstraint** constraints, int numConstraints,
+                                        const btContactSolverInfo& info, btIDebugDraw* debugDrawer,
+                                        btDispatcher* dispatcher) {
+  if (kinetic_body_ != nullptr) switch_static_kinetic(manifolds, numManifolds);
+  return btSequentialImpulseConstraintSolver::solveGroup(bodies, numBodies, manifolds,
+                                                         numManifolds, constraints, numConstraints,
+                                                         info, debugDrawer, dispatcher);
+}
+
+void ConeFrictionSolver::switch_static_kinetic(btPersistentManifold** manifolds,
+                                               int numManifolds) const {
+  for (int i = 0; i < numManifolds; ++i) {
+    btPersistentManifold* m = manifolds[i];
+    const btCollisionObject* a = m->getBody0();
+    const btCollisionObject* b = m->getBody1();
+    if (a != kinetic_body_ && b != kinetic_body_) continue;
+    const btRigidBody* ra = btRigidBody::upcast(a);
+    const btRigidBody* rb = btRigidBody::upcast(b);
+    // Bullet's pair rule: the product of the two coefficients (capped at 10).
+    const btScalar static_mu = btMin(a->getFriction() * b->getFriction(), btScalar(10));
+    for (int k = 0; k < m->getNumContacts(); ++k) {
+      btManifoldPoint& cp = m->getContactPoint(k);
+      // Velocities at the start of the step: the previous step's solved state.
+      btVector3 v(0, 0, 0);
+      if (ra) v += ra->getVelocityInLocalPoint(cp.m_positionWorldOnA - ra->getCenterOfMassPosition());
+      if (rb) v -= rb->getVelocityInLocalPoint(cp.m_positionWorldOnB - rb->getCenterOfMassPosition());
+      const btVector3 tangential = v - cp.m_normalWorldOnB * v.dot(cp.m_normalWorldOnB);
+      const bool sliding = tangential.length() > sliding_speed_m_s_;
+      cp.m_combinedFriction = sliding ? static_mu * btScalar(kinetic_ratio_) : static_mu;
+    }
+  }
+}
 
 btScalar ConeFrictionSolver::solveSingleIteration(int iteration, btCollisionObject** bodies,
                                                   int numBodies,

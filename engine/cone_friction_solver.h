@@ -22,6 +22,21 @@ class ConeFrictionSolver final : public btSequentialImpulseConstraintSolver {
  public:
   explicit ConeFrictionSolver(FrictionModel model) : model_(model) {}
 
+  /// Static/kinetic friction for the contacts of `body` (Bullet has one coefficient): a
+  /// contact point whose bodies slide past each other faster than `sliding_speed_m_s` at the
+  /// start of a step gets `kinetic_ratio` times its static pair coefficient for that step.
+  void set_kinetic_friction(const btCollisionObject* body, double kinetic_ratio,
+                            double sliding_speed_m_s) {
+    kinetic_body_ = body;
+    kinetic_ratio_ = kinetic_ratio;
+    sliding_speed_m_s_ = sliding_speed_m_s;
+  }
+
+  btScalar solveGroup(btCollisionObject** bodies, int numBodies, btPersistentManifold** manifolds,
+                      int numManifolds, btTypedConstraint** constraints, int numConstraints,
+                      const btContactSolverInfo& info, btIDebugDraw* debugDrawer,
+                      btDispatcher* dispatcher) override;
+
  protected:
   btScalar solveSingleIteration(int iteration, btCollisionObject** bodies, int numBodies,
                                 btPersistentManifold** manifolds, int numManifolds,
@@ -31,9 +46,13 @@ class ConeFrictionSolver final : public btSequentialImpulseConstraintSolver {
 
  private:
   void project_friction_onto_cone();
+  void switch_static_kinetic(btPersistentManifold** manifolds, int numManifolds) const;
   void apply_impulse(btSolverConstraint& row, btScalar delta);
 
   FrictionModel model_;
+  const btCollisionObject* kinetic_body_ = nullptr;
+  double kinetic_ratio_ = 1.0;
+  double sliding_speed_m_s_ = 1e-3;
 };
 
 }  // namespace griplab::engine

@@ -18,6 +18,9 @@ std::vector<std::string> HandSpec::validate() const {
   c.positive("pad_mu", pad_mu);
   c.non_negative("pad_stiffness_N_per_m", pad_stiffness_N_per_m);
   c.non_negative("pad_damping_N_s_per_m", pad_damping_N_s_per_m);
+  c.non_negative("pad_shear_stiffness_N_per_m", pad_shear_stiffness_N_per_m);
+  c.non_negative("pad_shear_damping_N_s_per_m", pad_shear_damping_N_s_per_m);
+  c.positive("pad_mass_kg", pad_mass_kg);
   c.positive("closing_speed_m_s", closing_speed_m_s);
   c.positive("finger_motor_force_N", finger_motor_force_N);
   c.positive("max_grip_N", max_grip_N);

@@ -28,7 +28,13 @@ struct HandSpec {
   /// ERP/CFM model gives the pad this normal stiffness.
   double pad_stiffness_N_per_m = 0.0;
   double pad_damping_N_s_per_m = 0.0;
-  double closing_speed_m_s = 0.02;     ///< finger speed while closing onto the object
+  /// Shear compliance of the pads: 0 = the pad is rigid on its finger; otherwise the pad
+  /// (mass `pad_mass_kg`) hangs on the finger through springs of this stiffness along both
+  /// tangent axes, so load reaches the wrist gradually as the hand lifts (a fingertip's skin).
+  double pad_shear_stiffness_N_per_m = 0.0;
+  double pad_shear_damping_N_s_per_m = 2.0;
+  double pad_mass_kg = 0.005;
+  double closing_speed_m_s = 0.01;     ///< finger speed while closing onto the object
   /// Force limit of the position-controlled finger motor while opening or closing [N].
   double finger_motor_force_N = 20.0;
   double max_grip_N = 40.0;            ///< actuator saturation

@@ -12,6 +12,9 @@ std::vector<std::string> ObjectSpec::validate() const {
   c.require(restitution >= 0.0 && restitution <= 1.0, "restitution", restitution,
             "must be in [0, 1]");
   c.positive("slip_tolerance_m", slip_tolerance_m);
+  c.require(mu_kinetic < 0.0 || (mu_kinetic > 0.0 && mu_kinetic <= mu), "mu_kinetic", mu_kinetic,
+            "must be in (0, mu] (or negative for mu)");
+  c.positive("damage_window_s", damage_window_s);
   c.non_negative("damage_threshold_N", damage_threshold_N);
   if (damage == DamageKind::normal_force) {
     c.positive("damage_threshold_N", damage_threshold_N);

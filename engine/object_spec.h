@@ -44,10 +44,16 @@ struct ObjectSpec {
   Eigen::Vector3d com_offset_m = Eigen::Vector3d::Zero();
   double mu = 0.5;                     ///< finger-object (static) friction coefficient, exact
   double mu_table = 0.5;               ///< object-table friction coefficient, exact
+  /// Kinetic finger-object coefficient, used while a contact slides; negative = `mu`. Its
+  /// ratio to `mu` also scales the object-table coefficient while sliding.
+  double mu_kinetic = -1.0;
   double restitution = 0.0;
 
   DamageKind damage = DamageKind::none;
   double damage_threshold_N = 0.0;
+  /// The damage criterion sees the pad normal force averaged over this window, so a
+  /// millisecond impact does not count as a crushing grip (default: one 50 Hz pad period).
+  double damage_window_s = 0.02;
   /// Largest slide relative to the hand after lift start that still counts as held.
   double slip_tolerance_m = 0.005;
 

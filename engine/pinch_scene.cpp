@@ -83,7 +83,8 @@ struct PinchScene::Impl {
   btRigidBody* object = nullptr;
   btRigidBody* arm = nullptr;    // kinematic: follows the hand target
   btRigidBody* palm = nullptr;
-  btRigidBody* fingers[2] = {nullptr, nullptr};
+  btRigidBody* fingers[2] = {nullptr, nullptr};  // driven by the prismatic joints
+  btRigidBody* pads[2] = {nullptr, nullptr};     // carry the taxels; == fingers when rigid
   btGeneric6DofSpring2Constraint* finger_joints[2] = {nullptr, nullptr};
   btFixedConstraint* wrist_joint = nullptr;
   btJointFeedback wrist_feedback;
@@ -188,6 +189,9 @@ struct PinchScene::Impl {
                       to_bt(object_base_inertia), kGroupObject, kGroupTable | kGroupFinger);
     object->setFriction(o.mu);
     object->setRestitution(o.restitution);
+    if (o.mu_kinetic > 0.0 && o.mu_kinetic < o.mu) {
+      solver->set_kinetic_friction(object, o.mu_kinetic / o.mu, spec.world.sliding_speed_m_s);
+    }
 
     geometry.grasp_height_m =
         spec.grasp_height_m >= 0.0 ? spec.grasp_height_m : T_W_B.translation().z();
@@ -270,14 +274,42 @@ struct PinchScene::Impl {
     T_H_F.translation() = -(0.5 * geometry.initial_opening_m + 0.5 * h.pad_thickness_m) * R.col(2);
     const Eigen::Isometry3d T_W_F = initial_T_W_H * T_H_F;
 
+    const bool compliant = h.pad_shear_stiffness_N_per_m > 0.0;
+    const double pad_mass = compliant ? h.pad_mass_kg : h.finger_mass_kg;
     btVector3 inertia;
-    compound->calculateLocalInertia(h.finger_mass_kg, inertia);
-    btRigidBody* finger = add_body(h.finger_mass_kg, compound, to_bt(T_W_F), inertia,
-                                   kGroupFinger, kGroupObject | kGroupTable);
-    finger->setFriction(h.pad_mu);
-    finger->setRestitution(0.0);
+    compound->calculateLocalInertia(pad_mass, inertia);
+    btRigidBody* pad_body = add_body(pad_mass, compound, to_bt(T_W_F), inertia, kGroupFinger,
+                                     kGroupObject | kGroupTable);
+    pad_body->setFriction(h.pad_mu);
+    pad_body->setRestitution(0.0);
     if (h.pad_stiffness_N_per_m > 0.0) {
-      finger->setContactStiffnessAndDamping(h.pad_stiffness_N_per_m, h.pad_damping_N_s_per_m);
+      pad_body->setContactStiffnessAndDamping(h.pad_stiffness_N_per_m, h.pad_damping_N_s_per_m);
+    }
+    pads[pad] = pad_body;
+    btRigidBody* finger = pad_body;
+    if (compliant) {
+      // A shear-compliant pad: the taxel body hangs on the finger through springs along the
+      // pad's two tangent axes (x_P, y_P); the normal axis and all rotations are locked.
+      shapes.push_back(std::make_unique<btBoxShape>(
+          btVector3(0.5 * h.pad_width_m, 0.5 * h.pad_height_m, 0.5 * h.pad_thickness_m)));
+      btVector3 link_inertia;
+      shapes.back()->calculateLocalInertia(h.finger_mass_kg, link_inertia);
+      finger = add_body(h.finger_mass_kg, shapes.back().get(), to_bt(T_W_F), link_inertia,
+                        kGroupFinger, kMaskNone);
+      auto* shear = new btGeneric6DofSpring2Constraint(*finger, *pad_body, btTransform::getIdentity(),
+                                                       btTransform::getIdentity(), RO_XYZ);
+      constraints.emplace_back(shear);
+      shear->setLinearLowerLimit(btVector3(1, 1, 0));  // lower > upper: free axis
+      shear->setLinearUpperLimit(btVector3(-1, -1, 0));
+      shear->setAngularLowerLimit(btVector3(0, 0, 0));
+      shear->setAngularUpperLimit(btVector3(0, 0, 0));
+      for (int axis = 0; axis < 2; ++axis) {
+        shear->enableSpring(axis, true);
+        shear->setStiffness(axis, h.pad_shear_stiffness_N_per_m, /*limitIfNeeded=*/false);
+        shear->setDamping(axis, h.pad_shear_damping_N_s_per_m, /*limitIfNeeded=*/false);
+        shear->setEquilibriumPoint(axis, 0.0);
+      }
+      world->addConstraint(shear, /*disableCollisionsBetweenLinkedBodies=*/true);
     }
     fingers[pad] = finger;
 
@@ -394,7 +426,7 @@ struct PinchScene::Impl {
 
   void pad_contacts(int pad, std::vector<TactileContact>& out) const {
     out.clear();
-    const btRigidBody* finger = fingers[pad];
+    const btRigidBody* finger = pads[pad];
     const Eigen::Isometry3d T_W_P = to_eigen(finger->getWorldTransform()) * T_F_P[pad];
     const Eigen::Isometry3d T_P_W = T_W_P.inverse();
     const double inv_dt = 1.0 / spec.world.time_step_s;
@@ -448,7 +480,7 @@ struct PinchScene::Impl {
 
   std::string failure() const {
     std::ostringstream os;
-    for (const btRigidBody* b : {object, palm, fingers[0], fingers[1]}) {
+    for (const btRigidBody* b : {object, palm, fingers[0], fingers[1], pads[0], pads[1]}) {
       const btVector3& p = b->getWorldTransform().getOrigin();
       const btVector3& v = b->getLinearVelocity();
       const btVector3& w = b->getAngularVelocity();
@@ -522,7 +554,7 @@ double PinchScene::finger_opening_m() const {
   double opening = 0.0;
   for (int pad = 0; pad < 2; ++pad) {
     const Eigen::Isometry3d T_W_P =
-        to_eigen(impl_->fingers[pad]->getWorldTransform()) * impl_->T_F_P[pad];
+        to_eigen(impl_->pads[pad]->getWorldTransform()) * impl_->T_F_P[pad];
     opening += std::abs((T_H_W * T_W_P).translation().x());
   }
   return opening;

@@ -23,10 +23,13 @@ enum class Outcome { held, slipped, damaged, invalid };
 struct TrialMetrics {
   bool slipped = false;
   bool damaged = false;
-  double peak_grip_N = 0.0;     ///< largest measured grip (mean pad normal force) during the trial
-  double final_grip_N = 0.0;    ///< measured grip at the end of the trial
-  double peak_contact_N = 0.0;  ///< largest single-pad normal force (the damage criterion's input)
-  double slip_mm = 0.0;         ///< largest object displacement relative to the hand after lift start
+  /// Largest grip (mean of the two pads' normal forces) during the trial, each pad's force
+  /// averaged over the object's damage window.
+  double peak_grip_N = 0.0;
+  double final_grip_N = 0.0;    ///< grip at the end of the trial (instantaneous)
+  /// Largest single-pad normal force, averaged over the damage window (the damage input).
+  double peak_contact_N = 0.0;
+  double slip_mm = 0.0;         ///< largest object displacement relative to the hand after the lift
   double lift_mm = 0.0;         ///< object height gain at the end of the trial
   double sim_s = 0.0;           ///< simulated time
   std::string invalid_reason;   ///< empty unless the simulation failed

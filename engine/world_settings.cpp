@@ -17,6 +17,7 @@ std::vector<std::string> WorldSettings::validate() const {
   c.positive("contact_breaking_threshold_m", contact_breaking_threshold_m);
   c.non_negative("linear_sleep_threshold_m_s", linear_sleep_threshold_m_s);
   c.positive("max_speed_m_s", max_speed_m_s);
+  c.positive("sliding_speed_m_s", sliding_speed_m_s);
   return std::move(c).problems();
 }
 

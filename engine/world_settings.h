@@ -23,6 +23,8 @@ struct WorldSettings {
   /// Bullet's per-direction box (default) or griplab's Coulomb-cone projection (SPEC §3.2;
   /// README, "Friction", for what each gets right and wrong).
   FrictionModel friction_model = FrictionModel::box;
+  /// A contact sliding faster than this uses the object's kinetic coefficient [m/s].
+  double sliding_speed_m_s = 1e-3;
   double linear_sleep_threshold_m_s = 0.0;   ///< 0 disables deactivation: trials never sleep
   /// Bodies faster than this are an explosion: the trial becomes `invalid`.
   double max_speed_m_s = 20.0;

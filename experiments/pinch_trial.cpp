@@ -6,12 +6,16 @@
 #include "engine/wrist_load_cell.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <sstream>
 
 namespace griplab::experiments {
 namespace {
+
+constexpr std::uint64_t kPourStream = 0x9047F10ULL;
 
 enum class Phase { settle, close, squeeze, lift, hold, done };
 
@@ -49,7 +53,7 @@ std::vector<std::string> SensorSuite::validate() const {
 
 engine::TrialMetrics run_pinch_trial(const TrialInputs& in, policies::GripPolicy& policy,
                                      policies::GripForceController& controller,
-                                     const TraceSink& trace) {
+                                     const TraceSink& trace, TrialTiming* timing) {
   std::vector<std::string> problems = in.protocol.validate();
   for (auto& p : in.sensors.validate()) problems.push_back(p);
   if (!problems.empty()) {
@@ -73,8 +77,35 @@ engine::TrialMetrics run_pinch_trial(const TrialInputs& in, policies::GripPolicy
   const Eigen::Isometry3d T_W_H0 = scene.initial_hand_pose_W();
   const double z0_object = scene.object_state().T_W_B.translation().z();
 
+  // Pour profile: cumulative fraction of pour_mass_kg at the end of each equal time slice.
+  std::vector<double> pour_fraction(static_cast<std::size_t>(pr.pour_segments) + 1, 0.0);
+  if (pr.pour_mass_kg > 0.0) {
+    engine::Rng pour_rng(engine::splitmix64(in.seed ^ kPourStream));
+    for (std::size_t i = 1; i < pour_fraction.size(); ++i) {
+      pour_fraction[i] = pour_fraction[i - 1] + 1.0 + pr.pour_rate_variation * pour_rng.uniform(-1.0, 1.0);
+    }
+    for (double& f : pour_fraction) f /= pour_fraction.back();
+  }
+  const double base_mass_kg = in.scene.object.mass_kg;
+  const auto poured_kg = [&](double t_in_hold) {
+    const double s = std::clamp((t_in_hold - pr.pour_start_s) / pr.pour_s, 0.0, 1.0);
+    const double x = s * pr.pour_segments;
+    const auto i = std::min(static_cast<std::size_t>(x), pour_fraction.size() - 2);
+    const double frac = pour_fraction[i] + (x - static_cast<double>(i)) * (pour_fraction[i + 1] - pour_fraction[i]);
+    return pr.pour_mass_kg * frac;
+  };
+
+  // Force metrics (peak grip, peak contact, damage) use the pad normal force averaged over
+  // object.damage_window_s, kept in a ring buffer sized once here.
+  const auto window = static_cast<std::size_t>(
+      std::max(1L, std::lround(in.scene.object.damage_window_s / dt)));
+  std::vector<double> window_N[2] = {std::vector<double>(window, 0.0),
+                                     std::vector<double>(window, 0.0)};
+  double window_sum_N[2] = {0.0, 0.0};
+
   engine::TrialMetrics m;
   std::vector<engine::TactileContact> contacts;
+  contacts.reserve(256);
   engine::PadTotals ideal_pad[2];
   engine::PadTotals measured_pad[2];
   engine::Wrench tare;
@@ -82,10 +113,15 @@ engine::TrialMetrics run_pinch_trial(const TrialInputs& in, policies::GripPolicy
   double desired_grip = 0.0;
   double actuator = 0.0;
   bool policy_started = false;
-  bool have_lift_reference = false;
-  Eigen::Vector3d p_lift_H = Eigen::Vector3d::Zero();
+  // Object position in the hand frame when the lift starts and when the hold starts, and the
+  // largest displacement since each.
+  std::optional<Eigen::Vector3d> p_lift_H;
+  std::optional<Eigen::Vector3d> p_hold_H;
   double slip_m = 0.0;
+  double hold_slip_m = 0.0;
 
+  const auto loop_start = std::chrono::steady_clock::now();
+  long steps = 0;
   Phase phase = Phase::settle;
   double phase_start_s = 0.0;
   const auto enter = [&](Phase next) {
@@ -154,6 +190,9 @@ engine::TrialMetrics run_pinch_trial(const TrialInputs& in, policies::GripPolicy
     }
 
     // Arm and fingers.
+    if (pr.pour_mass_kg > 0.0 && phase == Phase::hold) {
+      scene.set_object_mass(base_mass_kg + poured_kg(in_phase));
+    }
     Eigen::Isometry3d T_W_H = T_W_H0;
     double lift = 0.0;
     if (phase == Phase::lift) lift = pr.lift_height_m * cosine_blend(in_phase / pr.lift_s);
@@ -169,6 +208,7 @@ engine::TrialMetrics run_pinch_trial(const TrialInputs& in, policies::GripPolicy
     scene.command_fingers(cmd);
 
     scene.step();
+    ++steps;
 
     // Ideal state after the step: metrics and failure checks.
     for (int pad = 0; pad < 2; ++pad) {
@@ -179,19 +219,25 @@ engine::TrialMetrics run_pinch_trial(const TrialInputs& in, policies::GripPolicy
       m.invalid_reason = why;
       break;
     }
-    const double grip_now = 0.5 * (ideal_pad[0].normal_N + ideal_pad[1].normal_N);
-    m.peak_grip_N = std::max(m.peak_grip_N, grip_now);
-    m.peak_contact_N =
-        std::max({m.peak_contact_N, ideal_pad[0].normal_N, ideal_pad[1].normal_N});
+    double mean_N[2];
+    for (int pad = 0; pad < 2; ++pad) {
+      double& slot = window_N[pad][static_cast<std::size_t>(k) % window];
+      window_sum_N[pad] += ideal_pad[pad].normal_N - slot;
+      slot = ideal_pad[pad].normal_N;
+      mean_N[pad] = window_sum_N[pad] / static_cast<double>(window);
+    }
+    m.peak_grip_N = std::max(m.peak_grip_N, 0.5 * (mean_N[0] + mean_N[1]));
+    m.peak_contact_N = std::max({m.peak_contact_N, mean_N[0], mean_N[1]});
     const engine::BodyState obj = scene.object_state();
     const Eigen::Isometry3d T_W_Hnow = scene.hand_pose_W();
     const Eigen::Vector3d p_H = T_W_Hnow.inverse() * obj.T_W_B.translation();
     if (phase == Phase::lift || phase == Phase::hold) {
-      if (!have_lift_reference) {
-        p_lift_H = p_H;
-        have_lift_reference = true;
-      }
-      slip_m = std::max(slip_m, (p_H - p_lift_H).norm());
+      if (!p_lift_H) p_lift_H = p_H;
+      slip_m = std::max(slip_m, (p_H - *p_lift_H).norm());
+    }
+    if (phase == Phase::hold) {
+      if (!p_hold_H) p_hold_H = p_H;
+      hold_slip_m = std::max(hold_slip_m, (p_H - *p_hold_H).norm());
     }
     if (trace && (k % trace_every == 0)) {
       TraceSample s;
@@ -214,13 +260,23 @@ engine::TrialMetrics run_pinch_trial(const TrialInputs& in, policies::GripPolicy
     }
   }
 
+  if (timing) {
+    timing->steps = steps;
+    timing->bullet_s = scene.bullet_wall_s();
+    timing->loop_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - loop_start).count();
+  }
   m.sim_s = scene.time_s();
   m.final_grip_N = 0.5 * (ideal_pad[0].normal_N + ideal_pad[1].normal_N);
   m.slip_mm = 1e3 * slip_m;
   m.lift_mm = 1e3 * (scene.object_state().T_W_B.translation().z() - z0_object);
   const bool lost = ideal_pad[0].normal_N <= pr.contact_threshold_N ||
                     ideal_pad[1].normal_N <= pr.contact_threshold_N;
-  m.slipped = m.invalid_reason.empty() && (lost || slip_m > in.scene.object.slip_tolerance_m);
+  // Slipped: out of the grasp (a pad without contact, or the object moved in the hand by more
+  // than half a pad since the lift started), or slid more than the card allows after the lift.
+  const bool left_grasp = lost || slip_m > 0.5 * in.scene.hand.pad_height_m;
+  m.slipped = m.invalid_reason.empty() &&
+              (left_grasp || hold_slip_m > in.scene.object.slip_tolerance_m);
   m.damaged = in.scene.object.damage == engine::DamageKind::normal_force &&
               m.peak_contact_N > in.scene.object.damage_threshold_N;
   return m;

@@ -57,11 +57,20 @@ struct TrialInputs {
   std::uint64_t seed = 0;  ///< the trial's own seed: sensor noise draws
 };
 
+/// Where a trial's wall time went (for benchmarks).
+struct TrialTiming {
+  long steps = 0;
+  double bullet_s = 0.0;  ///< inside Bullet's stepSimulation
+  double loop_s = 0.0;    ///< the whole step loop (Bullet + sensors, policy, metrics)
+};
+
 /// Runs the trial. `policy` and `controller` are reset first. `trace`, if set, receives one
-/// sample every 1/protocol.trace_rate_Hz. Throws InputError if the scene cannot be built.
+/// sample every 1/protocol.trace_rate_Hz. `timing`, if set, receives the loop's wall times.
+/// Throws InputError if the scene cannot be built.
 [[nodiscard]] engine::TrialMetrics run_pinch_trial(const TrialInputs& inputs,
                                                    policies::GripPolicy& policy,
                                                    policies::GripForceController& controller,
-                                                   const TraceSink& trace = {});
+                                                   const TraceSink& trace = {},
+                                                   TrialTiming* timing = nullptr);
 
 }  // namespace griplab::experiments

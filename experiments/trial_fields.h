@@ -47,6 +47,7 @@ void visit_trial_fields(V& v, TrialSettings& t) {
   v.choice("world.friction_model", w.friction_model,
            {std::pair{"box", FrictionModel::box}, std::pair{"cone", FrictionModel::cone}});
   v("world.max_speed_m_s", w.max_speed_m_s);
+  v("world.sliding_speed_m_s", w.sliding_speed_m_s);
 
   engine::HandSpec& h = t.scene.hand;
   v("hand.palm_mass_kg", h.palm_mass_kg);
@@ -60,6 +61,9 @@ void visit_trial_fields(V& v, TrialSettings& t) {
   v("hand.taxels_z", h.taxels_z);
   v("hand.pad_stiffness_N_per_m", h.pad_stiffness_N_per_m);
   v("hand.pad_damping_N_s_per_m", h.pad_damping_N_s_per_m);
+  v("hand.pad_shear_stiffness_N_per_m", h.pad_shear_stiffness_N_per_m);
+  v("hand.pad_shear_damping_N_s_per_m", h.pad_shear_damping_N_s_per_m);
+  v("hand.pad_mass_kg", h.pad_mass_kg);
   v("hand.closing_speed_m_s", h.closing_speed_m_s);
   v("hand.finger_motor_force_N", h.finger_motor_force_N);
   v("hand.max_grip_N", h.max_grip_N);
@@ -81,10 +85,12 @@ void visit_trial_fields(V& v, TrialSettings& t) {
   v("object.com_offset_m", o.com_offset_m);
   v("object.mu", o.mu);
   v("object.mu_table", o.mu_table);
+  v("object.mu_kinetic", o.mu_kinetic);
   v("object.restitution", o.restitution);
   v.choice("object.damage", o.damage,
            {std::pair{"none", DamageKind::none}, std::pair{"normal_force", DamageKind::normal_force}});
   v("object.damage_threshold_N", o.damage_threshold_N);
+  v("object.damage_window_s", o.damage_window_s);
   v("object.slip_tolerance_m", o.slip_tolerance_m);
 
   v("scene.object_yaw_rad", t.scene.object_yaw_rad);
@@ -99,6 +105,11 @@ void visit_trial_fields(V& v, TrialSettings& t) {
   v("protocol.lift_height_m", p.lift_height_m);
   v("protocol.lift_s", p.lift_s);
   v("protocol.hold_s", p.hold_s);
+  v("protocol.pour_mass_kg", p.pour_mass_kg);
+  v("protocol.pour_start_s", p.pour_start_s);
+  v("protocol.pour_s", p.pour_s);
+  v("protocol.pour_rate_variation", p.pour_rate_variation);
+  v("protocol.pour_segments", p.pour_segments);
   v("protocol.trace_rate_Hz", p.trace_rate_Hz);
 
   const auto sensor = [&](const std::string& prefix, engine::SensorSpec& s) {

@@ -9,7 +9,8 @@
 //   lift     the wrist rises `lift_height_m` on a smooth cosine profile           (lift_s)
 //   hold     the wrist stays still                                              (hold_s)
 //
-// The grip policy runs from `squeeze` on. Peak lift acceleration is
+// The grip policy runs from `close` on. Slip is judged after the lift (during the hold):
+// sliding while the load builds up during the lift is part of the lift. Peak lift acceleration is
 // (pi^2 / 2) lift_height_m / lift_s^2 (0.062 m/s^2 with the defaults, 0.6 % of g), so a
 // grip that is 2 % above the Coulomb minimum also holds during the lift.
 
@@ -26,6 +27,15 @@ struct TrialProtocol {
   double lift_height_m = 0.05;
   double lift_s = 2.0;
   double hold_s = 5.0;
+  /// Mass poured into the object during the hold (LGC Fig. 5: 75 mL of water in ~1 s);
+  /// 0 = none. The pour starts `pour_start_s` into the hold and lasts `pour_s`; its rate
+  /// varies randomly per trial: `pour_segments` equal time slices whose rates are
+  /// 1 + pour_rate_variation * U(-1, 1), normalized to the total mass.
+  double pour_mass_kg = 0.0;
+  double pour_start_s = 1.0;
+  double pour_s = 1.0;
+  double pour_rate_variation = 0.3;
+  int pour_segments = 8;
   double trace_rate_Hz = 200.0;       ///< sample rate of `griplab trace` time series
 
   [[nodiscard]] std::vector<std::string> validate() const;

@@ -67,7 +67,10 @@ Wrench run_pinch(PinchScene& scene, const PinchRun& run) {
     T.translation().z() += run.lift_m * 0.5 * (1.0 - std::cos(std::numbers::pi * s));
     scene.set_hand_target(T);
     scene.command_fingers({FingerMode::force, run.grip_N});
-    if (k >= 300 + lift_steps) scene.apply_object_force(run.pull_W);
+    if (k >= 300 + lift_steps) {  // the pull ramps up over the first half second of the hold
+      const double ramp = std::min(1.0, static_cast<double>(k - 300 - lift_steps) * dt / 0.5);
+      scene.apply_object_force(ramp * run.pull_W);
+    }
     scene.step();
   }
   Wrench w = scene.wrist_wrench();
@@ -143,11 +146,11 @@ bool holds_diagonal_load(FrictionModel model, double capacity_factor) {
 }
 
 // README "Friction": Bullet's clamp is a box aligned with the hand's y and z axes, so a 45
-// degree load is held with only 1/sqrt(2) = 71 % of the Coulomb grip; the cone projection
-// enforces |f_t| <= mu f_n.
+// degree load can be held with as little as 1/sqrt(2) = 71 % of the Coulomb grip; the cone
+// projection enforces |f_t| <= mu f_n. (Below 74 % the lift itself, which needs 1.05 of the
+// axis capacity, would decide the outcome, so 80 % is the probe.)
 TEST(DiagonalPull, BoxHoldsBeyondCoulombConeDoesNot) {
   EXPECT_TRUE(holds_diagonal_load(FrictionModel::box, 0.80));   // Coulomb says: slips
-  EXPECT_FALSE(holds_diagonal_load(FrictionModel::box, 0.65));  // beyond the box corner
   EXPECT_FALSE(holds_diagonal_load(FrictionModel::cone, 0.80));
 }
 
