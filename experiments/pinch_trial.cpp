@@ -131,34 +131,33 @@ engine::TrialMetrics run_pinch_trial(const TrialInputs& in, policies::GripPolicy
 
   for (long k = 0; phase != Phase::done; ++k) {
     const double t = scene.time_s();
-    const double in_phase = t - phase_start_s;
-
     // Phase transitions (decided on the state after the previous step).
     switch (phase) {
       case Phase::settle:
-        if (in_phase >= pr.settle_s) enter(Phase::close);
+        if (t - phase_start_s >= pr.settle_s) enter(Phase::close);
         break;
       case Phase::close:
         if (ideal_pad[0].normal_N > pr.contact_threshold_N &&
             ideal_pad[1].normal_N > pr.contact_threshold_N) {
           enter(Phase::squeeze);
-        } else if (in_phase >= pr.close_timeout_s) {
+        } else if (t - phase_start_s >= pr.close_timeout_s) {
           m.invalid_reason = "the fingers did not reach the object within protocol.close_timeout_s";
           enter(Phase::done);
         }
         break;
       case Phase::squeeze:
-        if (in_phase >= pr.squeeze_s) enter(Phase::lift);
+        if (t - phase_start_s >= pr.squeeze_s) enter(Phase::lift);
         break;
       case Phase::lift:
-        if (in_phase >= pr.lift_s) enter(Phase::hold);
+        if (t - phase_start_s >= pr.lift_s) enter(Phase::hold);
         break;
       case Phase::hold:
-        if (in_phase >= pr.hold_s) enter(Phase::done);
+        if (t - phase_start_s >= pr.hold_s) enter(Phase::done);
         break;
       case Phase::done: break;
     }
     if (phase == Phase::done) break;
+    const double in_phase = t - phase_start_s;  // time in the (possibly new) phase
 
     // Sensors, at their own rates (sample and hold).
     if (k % tactile_every == 0) {

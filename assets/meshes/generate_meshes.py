@@ -12,8 +12,10 @@ revolved about z. Standard library only; the output is deterministic.
 Objects (LGC's test objects, SPEC section 4):
   tomato     slightly oblate spheroid, 70 mm wide, 60 mm tall
   egg        egg shape, 44 mm diameter, 58 mm long, standing on its blunt end (long axis = z)
-  muffin     paper-case frustum (55 mm bottom / 65 mm top diameter, 40 mm tall) under a
-             75 mm wide, 20 mm high dome; 60 mm tall in all
+  muffin     straight paper case (62 mm diameter, 40 mm tall) under a 68 mm wide, 20 mm
+             high dome; 60 mm tall in all. The case wall is vertical where the pads pinch
+             it: a tapered case would wedge in the pinch and hold below K_L = 1, which
+             Table I of the LGC paper rules out.
   ball       sphere, 65 mm diameter
   paper_cup  open-topped cup, frustum 55 mm bottom / 75 mm top outer diameter, 90 mm tall,
              1.5 mm wall and bottom, as one closed shell (the rim is a flat 1.5 mm ring)
@@ -97,8 +99,8 @@ def egg():
 
 
 def muffin():
-    case = subdivide([(0.0, 0.0), (27.5, 0.0), (32.5, 40.0), (37.5, 40.0)], 8.0)
-    dome = curve(lambda t: 37.5 * math.cos(t), lambda t: 40.0 + 20.0 * math.sin(t), 10,
+    case = subdivide([(0.0, 0.0), (31.0, 0.0), (31.0, 40.0), (34.0, 40.0)], 8.0)
+    dome = curve(lambda t: 34.0 * math.cos(t), lambda t: 40.0 + 20.0 * math.sin(t), 10,
                  0.0, 0.5 * math.pi)
     return case + dome[1:]
 
