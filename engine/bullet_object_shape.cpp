@@ -104,6 +104,7 @@ BulletObjectShape build_object_shape(const ObjectSpec& spec, double margin_m) {
     I_centroid_O = mp.inertia_com_kgm2;
     out.aabb_min_O = mesh.min_corner_m();
     out.aabb_max_O = mesh.max_corner_m();
+    out.surface_points_O = mesh.vertices_m;
     std::vector<std::vector<Eigen::Vector3d>> hulls;
     if (spec.mesh_collision == MeshCollision::decomposition) {
       DecompositionSettings settings;

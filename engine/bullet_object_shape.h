@@ -24,6 +24,7 @@ struct BulletObjectShape {
   double volume_m3 = 0.0;
   Eigen::Vector3d aabb_min_O = Eigen::Vector3d::Zero();  ///< bounds of the geometry in O
   Eigen::Vector3d aabb_max_O = Eigen::Vector3d::Zero();
+  std::vector<Eigen::Vector3d> surface_points_O;  ///< mesh vertices (empty for primitives)
 };
 
 /// Builds the shape; throws InputError for unusable meshes. `margin_m` is the collision

@@ -24,6 +24,13 @@ enum class MeshCollision {
   decomposition,  ///< approximate convex decomposition (HACD), so pads can touch inner walls
 };
 
+/// Where the pinch grasps the object, unless the scene fixes a height.
+enum class GraspHeight {
+  centre_of_mass,  ///< the grasp axis passes at the centre of mass's height
+  widest,          ///< at the height where the object is widest along the pinch axis (LGC:
+                   ///< "antipodal across the point where the object had maximum radius")
+};
+
 /// Damage criterion of a fragile object (LGC: "visible, permanent deformation").
 enum class DamageKind {
   none,          ///< never damaged
@@ -54,6 +61,7 @@ struct ObjectSpec {
   /// The damage criterion sees the pad normal force averaged over this window, so a
   /// millisecond impact does not count as a crushing grip (default: one 50 Hz pad period).
   double damage_window_s = 0.02;
+  GraspHeight grasp_at = GraspHeight::centre_of_mass;
   /// Largest slide relative to the hand after lift start that still counts as held.
   double slip_tolerance_m = 0.005;
 

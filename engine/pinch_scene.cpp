@@ -193,8 +193,10 @@ struct PinchScene::Impl {
       solver->set_kinetic_friction(object, o.mu_kinetic / o.mu, spec.world.sliding_speed_m_s);
     }
 
-    geometry.grasp_height_m =
-        spec.grasp_height_m >= 0.0 ? spec.grasp_height_m : T_W_B.translation().z();
+    geometry.grasp_height_m = spec.grasp_height_m >= 0.0 ? spec.grasp_height_m
+                              : o.grasp_at == GraspHeight::widest
+                                  ? widest_height(T_W_O, T_W_B.translation().z())
+                                  : T_W_B.translation().z();
     // Pads must not touch the table: the grasp axis sits at least half a pad above it.
     geometry.grasp_height_m =
         std::max(geometry.grasp_height_m, 0.5 * spec.hand.pad_height_m + 0.002);
@@ -207,6 +209,35 @@ struct PinchScene::Impl {
          << "does not fit the hand's max_opening_m = " << spec.hand.max_opening_m;
       throw InputError(os.str());
     }
+  }
+
+  /// Height above the table where the object is widest along world x (the pinch axis), from
+  /// its mesh vertices in 1 mm slices; the middle of the widest slices when several tie
+  /// within 0.2 mm. `fallback` for primitives, which are widest at their centre.
+  double widest_height(const Eigen::Isometry3d& T_W_O, double fallback) const {
+    const auto& points = object_shape.surface_points_O;
+    if (points.empty()) return fallback;
+    constexpr double kSlice_m = 0.001;
+    constexpr double kTie_m = 0.0002;
+    std::vector<std::pair<double, double>> slices;  // (min x, max x) per slice
+    for (const Eigen::Vector3d& p_O : points) {
+      const Eigen::Vector3d p = T_W_O * p_O;
+      const auto i = static_cast<std::size_t>(std::max(0.0, p.z()) / kSlice_m);
+      if (i >= slices.size()) slices.resize(i + 1, {1e9, -1e9});
+      slices[i].first = std::min(slices[i].first, p.x());
+      slices[i].second = std::max(slices[i].second, p.x());
+    }
+    double widest = 0.0;
+    for (const auto& [lo, hi] : slices) widest = std::max(widest, hi - lo);
+    double sum = 0.0;
+    int count = 0;
+    for (std::size_t i = 0; i < slices.size(); ++i) {
+      if (slices[i].second - slices[i].first >= widest - kTie_m) {
+        sum += (static_cast<double>(i) + 0.5) * kSlice_m;
+        ++count;
+      }
+    }
+    return sum / count;
   }
 
   void build_hand() {

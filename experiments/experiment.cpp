@@ -256,10 +256,24 @@ ResolvedTrial Experiment::resolve(std::uint64_t trial) const {
   for (const auto& [key, value] : cfg) {
     if (reader.used().count(key)) continue;
     if (key.starts_with("policy.")) {
+      // "policy.NAME.param" applies only when policy NAME runs (experiments comparing
+      // policies); "policy.param" applies to whichever policy runs.
+      std::string param = key.substr(7);
+      if (const auto dot = param.find('.'); dot != std::string::npos) {
+        const std::string owner = param.substr(0, dot);
+        if (owner != t.policy) {
+          const auto all = policies::list_policies();
+          if (std::none_of(all.begin(), all.end(), [&](const auto& p) { return p.name == owner; })) {
+            unknown_key(key, value, known);
+          }
+          continue;
+        }
+        param = param.substr(dot + 1);
+      }
       if (!value.is_number()) {
         throw InputError(value.origin + ": " + key + " = " + value.to_text() + ": expected a number");
       }
-      r.policy_params[key.substr(7)] = std::get<double>(value.value);
+      r.policy_params[param] = std::get<double>(value.value);
     } else if (key.starts_with("force_controller.")) {
       if (!value.is_number()) {
         throw InputError(value.origin + ": " + key + " = " + value.to_text() + ": expected a number");
@@ -271,6 +285,9 @@ ResolvedTrial Experiment::resolve(std::uint64_t trial) const {
   }
   if (t.scene.object.shape != engine::ShapeKind::mesh && cfg.count("object.mesh")) {
     t.scene.object.shape = engine::ShapeKind::mesh;
+  }
+  if (t.grip.initial_N >= 0.0) {
+    r.policy_params[t.policy == "open_loop" ? "grip_N" : "initial_grip_N"] = t.grip.initial_N;
   }
   if (t.grip.coulomb_factor > 0.0) {
     const double g = -t.scene.world.gravity_z_m_s2;

@@ -254,6 +254,25 @@ ExperimentFile load_experiment(const std::filesystem::path& path,
                "unknown key (valid: name, description, trials_per_group, seed)");
         }
       }
+    } else if (section == "report") {
+      const toml::table* t = node.as_table();
+      if (!t) fail(where(path, node), "report", "expected a table");
+      for (const auto& [rk, rn] : *t) {
+        const std::string key = "report." + std::string(rk.str());
+        const auto text = rn.value<std::string>();
+        if (!text) fail(where(path, rn), key, "expected text");
+        if (key == "report.table") {
+          if (*text == "bands") {
+            e.report_table = PaperTable::bands;
+          } else if (*text != "none") {
+            fail(where(path, rn), key, "\"" + *text + "\": expected \"bands\" or \"none\"");
+          }
+        } else if (key == "report.key") {
+          e.report_key = *text;
+        } else {
+          fail(where(path, rn), key, "unknown key (valid: table, key)");
+        }
+      }
     } else if (section == "sweep") {
       if (const toml::table* t = node.as_table()) collect_sweep(path, *t, "", e.sweep);
     } else if (section == "random") {
@@ -263,6 +282,14 @@ ExperimentFile load_experiment(const std::filesystem::path& path,
     } else {
       fail(where(path, node), section, "top-level values must be inside a [section]");
     }
+  }
+
+  const auto swept = [&](const std::string& key) {
+    return std::any_of(e.sweep.begin(), e.sweep.end(), [&](const SweepAxis& a) { return a.key == key; });
+  };
+  if (e.report_table != PaperTable::none && !swept(e.report_key)) {
+    throw InputError(path.string() + ": report.key = \"" + e.report_key +
+                     "\": expected one of the [sweep] keys");
   }
 
   // --set KEY=VALUE: the one value replaces a fixed, swept or random key.
@@ -300,6 +327,8 @@ ExperimentFile load_experiment(const std::filesystem::path& path,
     }
     e.text += key + " = " + v.to_text() + "\n";
   }
+  // A --set that fixed the report's axis leaves nothing to lay the paper table out by.
+  if (e.report_table != PaperTable::none && !swept(e.report_key)) e.report_table = PaperTable::none;
   return e;
 }
 

@@ -5,6 +5,7 @@
 //   [world] [hand] [object] [scene] [protocol] [sensors.*] [grip] [policy] [force_controller]
 //                 fixed values, by dotted key (see `griplab list keys`)
 //   [sweep]       grid axes: "key" = [v1, v2, ...] or { start, stop, step }
+//   [report]      table = "bands" (a paper-layout table appended to summary.md), key = "..."
 //   [random]      per-trial draws: "key" = { relative = r } | { uniform = [lo, hi] } |
 //                 { normal = [mean, std], min = lo, max = hi } | { log_uniform = [lo, hi] } |
 //                 { choice = [a, b, ...] }
@@ -13,6 +14,7 @@
 // group runs `trials_per_group` trials. Trial t belongs to group t / trials_per_group.
 
 #include "experiments/config_value.h"
+#include "experiments/paper_tables.h"
 
 #include <cstdint>
 #include <filesystem>
@@ -49,6 +51,8 @@ struct ExperimentFile {
   std::vector<SweepAxis> sweep;     ///< in key order
   std::vector<RandomDraw> random;   ///< in key order
   std::string text;                 ///< the file's text followed by the --set overrides
+  PaperTable report_table = PaperTable::none;
+  std::string report_key;           ///< the swept key the paper table is laid out by
 
   [[nodiscard]] std::uint64_t group_count() const;
   [[nodiscard]] std::uint64_t trial_count() const { return group_count() * trials_per_group; }

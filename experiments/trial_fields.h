@@ -14,10 +14,14 @@
 
 namespace griplab::experiments {
 
-/// Settings beyond the engine's: `grip.coulomb_factor` > 0 sets an open-loop grip of
-/// factor * m g / (2 mu) from the trial's (possibly randomized) mass and mu.
+/// Settings beyond the engine's, mapped onto the running policy's parameters:
+/// `grip.coulomb_factor` > 0 sets an open-loop grip of factor * m g / (2 mu) from the trial's
+/// (possibly randomized) mass and mu; `grip.initial_N` >= 0 sets the initial grip of any
+/// policy (open_loop: its constant grip), so one random draw serves policies compared side
+/// by side.
 struct GripSettings {
   double coulomb_factor = 0.0;
+  double initial_N = -1.0;
 };
 
 struct TrialSettings {
@@ -92,6 +96,9 @@ void visit_trial_fields(V& v, TrialSettings& t) {
   v("object.damage_threshold_N", o.damage_threshold_N);
   v("object.damage_window_s", o.damage_window_s);
   v("object.slip_tolerance_m", o.slip_tolerance_m);
+  v.choice("object.grasp_at", o.grasp_at,
+           {std::pair{"centre_of_mass", engine::GraspHeight::centre_of_mass},
+            std::pair{"widest", engine::GraspHeight::widest}});
 
   v("scene.object_yaw_rad", t.scene.object_yaw_rad);
   v("scene.grasp_height_m", t.scene.grasp_height_m);
@@ -124,6 +131,7 @@ void visit_trial_fields(V& v, TrialSettings& t) {
   sensor("sensors.tactile", t.sensors.tactile);
 
   v("grip.coulomb_factor", t.grip.coulomb_factor);
+  v("grip.initial_N", t.grip.initial_N);
   v("policy.name", t.policy);
   v("force_controller.name", t.force_controller);
 }

@@ -11,7 +11,7 @@ revolved about z. Standard library only; the output is deterministic.
 
 Objects (LGC's test objects, SPEC section 4):
   tomato     slightly oblate spheroid, 70 mm wide, 60 mm tall
-  egg        egg shape, 44 mm diameter, 58 mm long, standing on its blunt end (long axis = z)
+  egg        egg shape, 44 mm diameter, 58 mm long, lying on its side (long axis = y)
   muffin     straight paper case (62 mm diameter, 40 mm tall) under a 68 mm wide, 20 mm
              high dome; 60 mm tall in all. The case wall is vertical where the pads pinch
              it: a tapered case would wedge in the pinch and hold below K_L = 1, which
@@ -127,11 +127,25 @@ def paper_cup():
     return subdivide(outline, 10.0)
 
 
+# Objects that rest on their side, as an egg does on a table: revolved about z, then turned
+# so the axis of revolution lies along y.
+LYING = {"egg"}
+
+
+def lay_on_side(vertices):
+    """Turns a mesh revolved about z by +90 degrees about x (z -> y; the winding is kept)
+    and moves it back onto z = 0 with its axis centred above the origin."""
+    turned = [(x, -z, y) for x, y, z in vertices]
+    y_mid = 0.5 * (min(p[1] for p in turned) + max(p[1] for p in turned))
+    z_min = min(p[2] for p in turned)
+    return [(x, y - y_mid, z - z_min) for x, y, z in turned]
+
+
 OBJECTS = {
     "tomato": (tomato, "tomato: slightly oblate spheroid, 70 mm wide x 60 mm tall"),
-    "egg": (egg, "egg: 44 mm diameter x 58 mm long, standing on its blunt end (long axis = z)"),
-    "muffin": (muffin, "muffin: paper case 55 mm bottom / 65 mm top diameter, 40 mm tall, "
-                       "under a 75 mm wide, 20 mm high dome (60 mm tall)"),
+    "egg": (egg, "egg: 44 mm diameter x 58 mm long, lying on its side (long axis = y)"),
+    "muffin": (muffin, "muffin: straight paper case 62 mm diameter, 40 mm tall, "
+                       "under a 68 mm wide, 20 mm high dome (60 mm tall)"),
     "ball": (ball, "ball: sphere, 65 mm diameter"),
     "paper_cup": (paper_cup, "paper cup: open top, 55 mm bottom / 75 mm top outer diameter, "
                              "90 mm tall, 1.5 mm wall and bottom, closed shell"),
@@ -163,6 +177,8 @@ def main():
     args = parser.parse_args()
     for name, (profile, description) in OBJECTS.items():
         vertices, triangles = revolve(profile())
+        if name in LYING:
+            vertices = lay_on_side(vertices)
         volume = signed_volume(vertices, triangles)
         assert volume > 0.0, f"{name}: winding is inside out"
         assert min(z for _, _, z in vertices) == 0.0, f"{name}: does not rest on z = 0"
