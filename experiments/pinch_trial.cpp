@@ -139,6 +139,8 @@ engine::TrialMetrics run_pinch_trial(const TrialInputs& in, policies::GripPolicy
       case Phase::close:
         if (ideal_pad[0].normal_N > pr.contact_threshold_N &&
             ideal_pad[1].normal_N > pr.contact_threshold_N) {
+          // The force loop takes over from the closing motor's force limit.
+          controller.start(desired_grip);
           enter(Phase::squeeze);
         } else if (t - phase_start_s >= pr.close_timeout_s) {
           m.invalid_reason = "the fingers did not reach the object within protocol.close_timeout_s";
@@ -185,7 +187,9 @@ engine::TrialMetrics run_pinch_trial(const TrialInputs& in, policies::GripPolicy
         desired_grip = policy.update(input);
         policy_started = true;
       }
-      if (k % controller_every == 0) actuator = controller.update(desired_grip, measured_grip);
+      if (phase != Phase::close && k % controller_every == 0) {
+        actuator = controller.update(desired_grip, measured_grip);
+      }
     }
 
     // Arm and fingers.

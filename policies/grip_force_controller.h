@@ -67,6 +67,10 @@ class GripForceController {
   [[nodiscard]] virtual double period_s() const = 0;
 
   /// Returns the loop to its state before the first `update`, bit for bit.
+  /// Bumpless transfer: continue from actuator command `command_N` (e.g. the force the
+  /// closing motor was limited to when the fingers touched) instead of the initial state.
+  virtual void start(double command_N) = 0;
+
   virtual void reset() = 0;
 
   /// The registry name ("ideal", "pd").
@@ -111,6 +115,7 @@ class IdealForceSource final : public GripForceController {
 
   double update(double desired_grip_N, double measured_grip_N) override;
   [[nodiscard]] double period_s() const override { return params_.period_s; }
+  void start(double /*command_N*/) override {}  // stateless
   void reset() override {}  // stateless
   [[nodiscard]] std::string_view name() const override { return kName; }
 
@@ -174,6 +179,7 @@ class PdForceController final : public GripForceController {
 
   double update(double desired_grip_N, double measured_grip_N) override;
   [[nodiscard]] double period_s() const override { return params_.period_s; }
+  void start(double command_N) override { state_ = {command_N, 0.0, false}; }
   void reset() override { state_ = initial_state(); }
   [[nodiscard]] std::string_view name() const override { return kName; }
 

@@ -228,3 +228,20 @@ TEST(PdForceControllerTest, RejectsGainsUnstableOnStiffContact) {
 
 }  // namespace
 }  // namespace griplab::policies
+
+namespace griplab::policies {
+namespace {
+
+// Bumpless transfer: after start(u0) the loop continues from u0, so a contact already at the
+// desired force sees no change of the actuator command.
+TEST(PdForceControllerStart, ContinuesFromTheGivenCommand) {
+  PdForceController pd;
+  pd.start(0.8);
+  EXPECT_EQ(pd.update(0.8, 0.8), 0.8);
+  EXPECT_EQ(pd.state().command_N, 0.8);
+  pd.reset();
+  EXPECT_EQ(pd.state().command_N, PdForceControllerParams{}.initial_command_N);
+}
+
+}  // namespace
+}  // namespace griplab::policies
