@@ -38,7 +38,8 @@ cmake --build "$build" -j "$jobs"
 
 case "$mode" in
   run)
-    exec "$build/griplab" run critical_mu "$@"
+    # The main job: LGC Table I, reduced to one trial per group (README).
+    exec "$build/griplab" run kl_sweep --trials 1 --out "runs/kl_sweep-reduced-$(date +%Y%m%d-%H%M%S)" "$@"
     ;;
   test)
     # OpenMPI refuses to run as root unless told it is allowed (CI runs as root).

@@ -4,6 +4,9 @@
 #include "experiments/experiment.h"
 #include "experiments/experiment_file.h"
 #include "experiments/number_format.h"
+#include "experiments/paper_tables.h"
+#include "experiments/report_writers.h"
+#include "experiments/result_store.h"
 #include "experiments/sweep_runner.h"
 #include "experiments/trace_writer.h"
 #include "policies/policy_registry.h"
@@ -45,6 +48,18 @@ std::pair<std::uint64_t, std::uint64_t> parse_shard(const std::string& text) {
 void print_file(const std::filesystem::path& file) {
   std::ifstream in(file);
   if (in) std::cout << in.rdbuf();
+}
+
+/// Appends the experiment's paper-layout table (if it asks for one) to summary.md.
+void append_paper_table(const Experiment& e, const std::filesystem::path& out_dir) {
+  if (e.file().report_table == PaperTable::none) return;
+  const ResultStore store = ResultStore::open(out_dir / "results.sqlite");
+  const std::string table =
+      paper_table_markdown(summarize(store), e.file().report_table, e.file().report_key);
+  std::ifstream in(out_dir / "summary.md");
+  std::ostringstream text;
+  text << in.rdbuf() << table;
+  write_file_atomically(out_dir / "summary.md", text.str());
 }
 
 Experiment load(const std::string& name, const std::vector<std::string>& sets,
@@ -162,6 +177,7 @@ int main(int argc, char** argv) {
       o.interrupt = &g_interrupt;
       std::signal(SIGINT, on_sigint);
       const RunSummary s = run_sweep(e, o);
+      append_paper_table(e, s.out_dir);
       if (!quiet) {
         print_file(s.out_dir / "summary.md");
         std::cerr << "griplab: " << s.finished << "/" << s.shard_trials << " trials in "
