@@ -53,8 +53,8 @@ void PrintTo(const AssetMesh& asset, std::ostream* out) { *out << asset.name; }
 INSTANTIATE_TEST_SUITE_P(
     Objects, AssetMeshesTest,
     ::testing::Values(AssetMesh{"tomato", {0.070, 0.070, 0.060}},
-                      AssetMesh{"egg", {0.044, 0.044, 0.058}},  // standing on its blunt end
-                      AssetMesh{"muffin", {0.075, 0.075, 0.060}},
+                      AssetMesh{"egg", {0.044, 0.058, 0.044}},  // lying on its side
+                      AssetMesh{"muffin", {0.068, 0.068, 0.060}},
                       AssetMesh{"ball", {0.065, 0.065, 0.065}},
                       AssetMesh{"paper_cup", {0.075, 0.075, 0.090}}),
     [](const auto& param_info) { return std::string(param_info.param.name); });
