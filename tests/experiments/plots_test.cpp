@@ -1,3 +1,4 @@
+#include "tests/experiments/test_files.h"
 #include "experiments/plots.h"
 
 #include <gtest/gtest.h>
@@ -10,30 +11,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-class TempDir final {
- public:
-  TempDir() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    path_ = fs::path(GRIPLAB_BINARY_DIR) / "test_tmp" /
-            (std::string("plots_") + info->test_suite_name() + "_" + info->name());
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  ~TempDir() { fs::remove_all(path_); }
-  [[nodiscard]] const fs::path& path() const { return path_; }
+using test::TempDir;
 
- private:
-  fs::path path_;
-};
-
-std::string read_file(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using test::read_file;
 
 /// 2 objects x 2 policies x K_L in {0.5, 1, 2}, 8 trials per group; success grows with K_L.
 /// object.mesh is a swept text parameter (no success figure for it).

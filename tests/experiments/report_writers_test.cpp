@@ -1,3 +1,4 @@
+#include "tests/experiments/test_files.h"
 #include "experiments/report_writers.h"
 
 #include "experiments/number_format.h"
@@ -19,30 +20,9 @@ using engine::Outcome;
 
 constexpr double kExact = 1e-12;
 
-class TempDir final {
- public:
-  TempDir() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    path_ = fs::path(GRIPLAB_BINARY_DIR) / "test_tmp" /
-            (std::string("report_writers_") + info->test_suite_name() + "_" + info->name());
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  ~TempDir() { fs::remove_all(path_); }
-  [[nodiscard]] const fs::path& path() const { return path_; }
+using test::TempDir;
 
- private:
-  fs::path path_;
-};
-
-std::string read_file(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using test::read_file;
 
 /// RFC 4180 reader: rows of fields, quotes removed and doubled quotes undone.
 std::vector<std::vector<std::string>> parse_csv(const std::string& text) {

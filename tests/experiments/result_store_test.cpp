@@ -1,3 +1,4 @@
+#include "tests/experiments/test_files.h"
 #include "experiments/result_store.h"
 
 #include "engine/input_error.h"
@@ -21,23 +22,7 @@ namespace {
 namespace fs = std::filesystem;
 
 /// A fresh directory under the build tree, removed at the end of the test.
-class TempDir final {
- public:
-  TempDir() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    path_ = fs::path(GRIPLAB_BINARY_DIR) / "test_tmp" /
-            (std::string("result_store_") + info->test_suite_name() + "_" + info->name());
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  ~TempDir() { fs::remove_all(path_); }
-  [[nodiscard]] const fs::path& path() const { return path_; }
-
- private:
-  fs::path path_;
-};
+using test::TempDir;
 
 StoreMeta test_meta() {
   StoreMeta meta;

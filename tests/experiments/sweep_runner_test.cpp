@@ -1,3 +1,4 @@
+#include "tests/experiments/test_files.h"
 #include "experiments/sweep_runner.h"
 
 #include "engine/input_error.h"
@@ -100,30 +101,9 @@ constexpr std::uint64_t kSeed = 20240501;
 
 // --- helpers --------------------------------------------------------------------------------
 
-class TempDir final {
- public:
-  TempDir() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    path_ = fs::path(GRIPLAB_BINARY_DIR) / "test_tmp" /
-            (std::string("sweep_runner_") + info->test_suite_name() + "_" + info->name());
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  ~TempDir() { fs::remove_all(path_); }
-  [[nodiscard]] const fs::path& path() const { return path_; }
+using test::TempDir;
 
- private:
-  fs::path path_;
-};
-
-std::string read_file(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using test::read_file;
 
 RunOptions options_for(const fs::path& out, unsigned jobs) {
   RunOptions options;
