@@ -10,6 +10,11 @@ target_compile_definitions(griplab_experiments PRIVATE
   GRIPLAB_BUILD_TYPE="${CMAKE_BUILD_TYPE}" GRIPLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   $<$<BOOL:${GNUPLOT_EXECUTABLE}>:GRIPLAB_GNUPLOT="${GNUPLOT_EXECUTABLE}">)
 griplab_warnings(griplab_experiments)
+# `mpirun -n K griplab run ...` (mpi_runner.h), only when MPI is installed.
+if(MPI_FOUND)
+  target_link_libraries(griplab_experiments PRIVATE MPI::MPI_CXX)
+  target_compile_definitions(griplab_experiments PRIVATE GRIPLAB_HAVE_MPI)
+endif()
 
 add_executable(griplab ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
 target_link_libraries(griplab PRIVATE griplab_experiments CLI11::CLI11)

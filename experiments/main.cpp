@@ -3,6 +3,7 @@
 #include "engine/input_error.h"
 #include "experiments/experiment.h"
 #include "experiments/experiment_file.h"
+#include "experiments/mpi_runner.h"
 #include "experiments/number_format.h"
 #include "experiments/paper_tables.h"
 #include "experiments/report_writers.h"
@@ -117,6 +118,9 @@ int list(const std::string& what) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Under mpirun with several ranks, rank 0 runs the sweep and the others only run its trials
+  // and print nothing (experiments/mpi_runner.h); otherwise no MPI call is made.
+  MpiSession mpi(argc, argv);
   CLI::App app{"griplab: grasp-force policy experiments on Bullet"};
   app.require_subcommand(1);
 
@@ -163,6 +167,7 @@ int main(int argc, char** argv) {
   check->add_option("--set", sets, "override a value: KEY=VALUE");
 
   CLI11_PARSE(app, argc, argv);
+  if (mpi.is_worker() && !run->parsed()) return 0;  // other subcommands: rank 0 alone
 
   try {
     if (run->parsed()) {
@@ -176,7 +181,8 @@ int main(int argc, char** argv) {
       o.experiment_text = e.file().text;
       o.interrupt = &g_interrupt;
       std::signal(SIGINT, on_sigint);
-      const RunSummary s = run_sweep(e, o);
+      if (mpi.is_worker()) return mpi.serve_trials(e, o);
+      const RunSummary s = mpi.active() ? mpi.run_sweep(e, o) : run_sweep(e, o);
       append_paper_table(e, s.out_dir);
       if (!quiet) {
         print_file(s.out_dir / "summary.md");

@@ -27,6 +27,21 @@ if(TARGET engine_mesh_import_test)
   target_link_libraries(engine_mesh_import_test PRIVATE assimp::assimp)
 endif()
 
+# Tests that run the griplab command line need it built.
+if(TARGET experiments_cli_determinism_test)
+  add_dependencies(experiments_cli_determinism_test griplab)
+endif()
+
+# Under mpirun, trials.csv equals a single-process run's (experiments/mpi_runner.h).
+if(MPI_FOUND AND MPIEXEC_EXECUTABLE)
+  add_test(NAME experiments_mpi_compare
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/experiments/mpi_compare.sh
+                   ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:griplab>)
+  set_tests_properties(experiments_mpi_compare PROPERTIES
+    LABELS experiments TIMEOUT 900
+    ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+endif()
+
 find_package(benchmark QUIET)
 if(benchmark_FOUND)
   file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/*_bench.cpp)
