@@ -178,6 +178,12 @@ double draw(const RandomDraw& d, const FlatConfig& cfg, engine::Rng& rng, Config
   return 0.0;
 }
 
+/// A policy or force-controller parameter's value; they are all numbers.
+double number_of(const std::string& key, const ConfigValue& v) {
+  if (!v.is_number()) throw InputError(v.origin + ": " + key + " = " + v.to_text() + ": expected a number");
+  return std::get<double>(v.value);
+}
+
 ParameterValue parameter_of(const std::string& key, const ConfigValue& v) {
   ParameterValue p;
   p.key = key;
@@ -270,15 +276,9 @@ ResolvedTrial Experiment::resolve(std::uint64_t trial) const {
         }
         param = param.substr(dot + 1);
       }
-      if (!value.is_number()) {
-        throw InputError(value.origin + ": " + key + " = " + value.to_text() + ": expected a number");
-      }
-      r.policy_params[param] = std::get<double>(value.value);
+      r.policy_params[param] = number_of(key, value);
     } else if (key.starts_with("force_controller.")) {
-      if (!value.is_number()) {
-        throw InputError(value.origin + ": " + key + " = " + value.to_text() + ": expected a number");
-      }
-      r.controller_params[key.substr(17)] = std::get<double>(value.value);
+      r.controller_params[key.substr(17)] = number_of(key, value);
     } else {
       unknown_key(key, value, known);
     }
