@@ -9,7 +9,9 @@
 
 #include <Eigen/Eigenvalues>
 
+#include <array>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 namespace griplab::engine {
@@ -57,7 +59,57 @@ Eigen::Matrix3d shifted_inertia(const Eigen::Matrix3d& I_centroid, double m,
   return I_centroid + m * (c.squaredNorm() * Eigen::Matrix3d::Identity() - c * c.transpose());
 }
 
+/// The facet of the mesh's full convex hull straight below `com` (its vertical projection
+/// falls inside the facet's; the lowest such facet).
+std::array<Eigen::Vector3d, 3> resting_facet(const TriangleMesh& mesh, const Eigen::Vector3d& com) {
+  const TriangleMesh full = convex_hull_mesh(mesh.vertices_m);
+  auto cross2 = [](const Eigen::Vector2d& u, const Eigen::Vector2d& v) {
+    return u.x() * v.y() - u.y() * v.x();
+  };
+  double best_z = std::numeric_limits<double>::infinity();
+  std::array<Eigen::Vector3d, 3> best{};
+  for (const auto& t : full.triangles) {
+    const Eigen::Vector3d& a = full.vertices_m[t[0]];
+    const Eigen::Vector3d& b = full.vertices_m[t[1]];
+    const Eigen::Vector3d& d = full.vertices_m[t[2]];
+    const Eigen::Vector3d n = (b - a).cross(d - a);
+    if (n.z() >= 0.0) continue;  // not facing down
+    const Eigen::Vector2d P = com.head<2>(), A = a.head<2>(), B = b.head<2>(), D = d.head<2>();
+    const double d1 = cross2(B - A, P - A), d2 = cross2(D - B, P - B), d3 = cross2(A - D, P - D);
+    const bool inside = (d1 >= 0 && d2 >= 0 && d3 >= 0) || (d1 <= 0 && d2 <= 0 && d3 <= 0);
+    if (!inside) continue;
+    // Height of the facet's plane below the centre of mass.
+    const double z = a.z() - (n.x() * (com.x() - a.x()) + n.y() * (com.y() - a.y())) / n.z();
+    if (z < best_z) {
+      best_z = z;
+      best = {a, b, d};
+    }
+  }
+  if (!std::isfinite(best_z)) {
+    // The centre of mass projects outside the hull's footprint: no facet below it.
+    return {full.vertices_m[0], full.vertices_m[0], full.vertices_m[0]};
+  }
+  return best;
+}
+
 }  // namespace
+
+Eigen::Vector3d support_point_O(const BulletObjectShape& shape, const Eigen::Vector3d& dir_O) {
+  Eigen::Vector3d best = Eigen::Vector3d::Zero();
+  double best_h = -std::numeric_limits<double>::infinity();
+  for (const auto& child : shape.children) {
+    // Every child is convex (box, sphere, cylinder or hull), in frame O.
+    const auto* convex = static_cast<const btConvexShape*>(child.get());
+    const btVector3 p = convex->localGetSupportingVertex(to_bt(dir_O));
+    const Eigen::Vector3d q(p.x(), p.y(), p.z());
+    const double h = q.dot(dir_O);
+    if (h > best_h) {
+      best_h = h;
+      best = q;
+    }
+  }
+  return best;
+}
 
 BulletObjectShape build_object_shape(const ObjectSpec& spec, double margin_m) {
   BulletObjectShape out;
@@ -112,6 +164,17 @@ BulletObjectShape build_object_shape(const ObjectSpec& spec, double margin_m) {
       for (ConvexPart& part : decompose_convex(mesh, settings)) hulls.push_back(std::move(part.points_m));
     } else {
       hulls.push_back(convex_hull_points(mesh, spec.hull_max_vertices));
+      // Keep the facet the object rests on: the simplified hull drops vertices, and for a
+      // round scan (fruit, balls) it then rests on a facet or edge that does not carry the
+      // centre of mass, so it rolls or rocks off. Add the three vertices of the full hull's
+      // facet below the centre of mass (in the mesh file's pose, z up, as scanned) to the
+      // simplified hull; the simplified points lie inside the full hull, so that facet is a
+      // face of the collision hull too.
+      const std::array<Eigen::Vector3d, 3> facet =
+          resting_facet(mesh, mp.com_m + spec.com_offset_m);
+      for (const Eigen::Vector3d& p : facet) hulls.back().push_back(p);
+      const Eigen::Vector3d n = (facet[1] - facet[0]).cross(facet[2] - facet[0]);
+      if (n.norm() > 0.0 && n.z() < 0.0) out.rest_normal_O = n.normalized();
     }
     for (const auto& points : hulls) {
       auto hull = std::make_unique<btConvexHullShape>();

@@ -25,7 +25,17 @@ struct BulletObjectShape {
   Eigen::Vector3d aabb_min_O = Eigen::Vector3d::Zero();  ///< bounds of the geometry in O
   Eigen::Vector3d aabb_max_O = Eigen::Vector3d::Zero();
   std::vector<Eigen::Vector3d> surface_points_O;  ///< mesh vertices (empty for primitives)
+  /// Outward normal, in O, of the facet the object rests on: for a convex-hull mesh the facet
+  /// of its full hull below the centre of mass (kept in the collision hull); -z otherwise.
+  Eigen::Vector3d rest_normal_O = -Eigen::Vector3d::UnitZ();
 };
+
+/// The point of the collision shape farthest along `dir_O` (shape frame O; need not be unit),
+/// over all children and including each child's collision margin: the surface Bullet
+/// actually collides with (for boxes and cylinders the margin lies inside the given size; for
+/// hulls it inflates them by the margin).
+[[nodiscard]] Eigen::Vector3d support_point_O(const BulletObjectShape& shape,
+                                              const Eigen::Vector3d& dir_O);
 
 /// Builds the shape; throws InputError for unusable meshes. `margin_m` is the collision
 /// margin given to every convex child.

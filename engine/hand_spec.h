@@ -24,6 +24,13 @@ struct HandSpec {
   int taxels_y = 3;                    ///< taxel columns across the pad width
   int taxels_z = 3;                    ///< taxel rows across the pad height
   double pad_mu = 1.0;                 ///< kept at 1 so the pair coefficient is the object's mu
+  /// Soft-finger twisting friction: the lever arm of the friction torque about the contact
+  /// normal, i.e. the largest torque a pad transmits about its normal is mu N x this length.
+  /// For a contact patch of radius a under uniform pressure that arm is 2/3 a; the default is
+  /// a 3 mm patch radius (a fingertip pressed with a few N). 0 = point contact (no torsion;
+  /// the object may twist freely about the pinch axis when only one point per pad touches).
+  /// The pad-object pair coefficient comes out as exactly mu x this length (pinch_scene.cpp).
+  double pad_spinning_friction_m = 0.002;
   /// Contact stiffness of the pads; 0 = rigid contacts. With a value, Bullet's soft-contact
   /// ERP/CFM model gives the pad this normal stiffness.
   double pad_stiffness_N_per_m = 0.0;

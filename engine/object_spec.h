@@ -44,7 +44,9 @@ struct ObjectSpec {
   std::filesystem::path mesh_file;
   double mesh_scale_to_m = 1.0;
   MeshCollision mesh_collision = MeshCollision::convex_hull;
-  int hull_max_vertices = 64;          ///< per convex hull
+  /// Per convex hull. A single convex hull (MeshCollision::convex_hull) additionally keeps the
+  /// three vertices of the full hull's facet below the centre of mass, the facet it rests on.
+  int hull_max_vertices = 64;
 
   double mass_kg = 0.1;
   /// Centre of mass relative to the geometric (uniform-density) centroid, in the shape frame.
@@ -55,6 +57,14 @@ struct ObjectSpec {
   /// ratio to `mu` also scales the object-table coefficient while sliding.
   double mu_kinetic = -1.0;
   double restitution = 0.0;
+  /// Rolling resistance of the object against the table and the pads, as a length: the
+  /// largest rolling torque of a contact is N x this length (a soft object's or table's
+  /// indentation lever arm). Keeps scans of round objects (fruit, balls), whose simplified
+  /// hulls rest on a small facet or an edge, from rocking or creeping away; the default 0.1 mm
+  /// is far below any object's size. It must be > 0 at the pads: Bullet 3.24 only creates the
+  /// pads' twisting-friction constraint (hand.pad_spinning_friction_m) for contacts whose
+  /// rolling coefficient is positive. Both pair coefficients come out as exactly this length.
+  double rolling_friction_m = 1e-4;
 
   DamageKind damage = DamageKind::none;
   double damage_threshold_N = 0.0;

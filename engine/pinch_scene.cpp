@@ -165,18 +165,27 @@ struct PinchScene::Impl {
     geometry.volume_m3 = object_shape.volume_m3;
     geometry.collision_parts = static_cast<int>(object_shape.children.size());
 
-    // Shape frame O in the world: yawed, centroid above the origin, lowest point on the table.
+    // Shape frame O in the world: yawed, centre of mass above the origin, and the lowest point
+    // of the collision shape (hull or primitive, with its convex margin: the surface Bullet
+    // collides) exactly on the table, so the object neither starts in the table nor drops.
+    // The world AABB, and with it the width along the closing axis, is the exact extent of
+    // the yawed collision shape (its support points along the world axes), not the box of the
+    // rotated mesh bounds, which overestimates the width at yaws between the mesh axes.
     Eigen::Isometry3d T_W_O = Eigen::Isometry3d::Identity();
-    T_W_O.linear() = Eigen::AngleAxisd(spec.object_yaw_rad, Eigen::Vector3d::UnitZ()).matrix();
-    Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e9);
-    Eigen::Vector3d hi = Eigen::Vector3d::Constant(-1e9);
-    for (int i = 0; i < 8; ++i) {
-      const Eigen::Vector3d corner((i & 1) ? object_shape.aabb_max_O.x() : object_shape.aabb_min_O.x(),
-                                   (i & 2) ? object_shape.aabb_max_O.y() : object_shape.aabb_min_O.y(),
-                                   (i & 4) ? object_shape.aabb_max_O.z() : object_shape.aabb_min_O.z());
-      const Eigen::Vector3d c = T_W_O.linear() * corner;
-      lo = lo.cwiseMin(c);
-      hi = hi.cwiseMax(c);
+    // A scan rests on the facet of its hull below the centre of mass, which is a degree or
+    // so off the mesh's xy plane: the object is first tilted (smallest rotation) so that
+    // facet lies flat, then yawed, so it starts at rest instead of tipping and rolling onto it.
+    const Eigen::Matrix3d R_tilt =
+        Eigen::Quaterniond::FromTwoVectors(object_shape.rest_normal_O, -Eigen::Vector3d::UnitZ())
+            .toRotationMatrix();
+    T_W_O.linear() =
+        Eigen::AngleAxisd(spec.object_yaw_rad, Eigen::Vector3d::UnitZ()).matrix() * R_tilt;
+    Eigen::Vector3d lo = Eigen::Vector3d::Zero();
+    Eigen::Vector3d hi = Eigen::Vector3d::Zero();
+    for (int axis = 0; axis < 3; ++axis) {
+      const Eigen::Vector3d e_O = T_W_O.linear().transpose() * Eigen::Vector3d::Unit(axis);
+      hi[axis] = (T_W_O.linear() * support_point_O(object_shape, e_O))[axis];
+      lo[axis] = (T_W_O.linear() * support_point_O(object_shape, -e_O))[axis];
     }
     const Eigen::Vector3d com_rot = T_W_O.linear() * object_shape.T_O_B.translation();
     T_W_O.translation() = Eigen::Vector3d(-com_rot.x(), -com_rot.y(), -lo.z());
@@ -189,6 +198,19 @@ struct PinchScene::Impl {
                       to_bt(object_base_inertia), kGroupObject, kGroupTable | kGroupFinger);
     object->setFriction(o.mu);
     object->setRestitution(o.restitution);
+    // Rolling and twisting friction. Bullet 3.24 combines them per pair as
+    //   rolling  = rolling_A  * friction_B + rolling_B  * friction_A
+    //   spinning = spinning_A * friction_B + spinning_B * friction_A
+    // (btManifoldResult::calculateCombinedRollingFriction / ...SpinningFriction, clamped to
+    // +-10), and limits the torque of each contact point to coefficient x its normal force
+    // (btSequentialImpulseConstraintSolver; it also caps the impulse at the coefficient, i.e.
+    // at N dt > 1 N s, far above any contact here). The object itself carries none; the table
+    // and the pads carry rolling_friction_m / mu, so with the object's friction mu both pairs
+    // get exactly rolling = rolling_friction_m (object-table: 0 * mu_table/mu + (r/mu) * mu;
+    // pad-object: (r/mu) * mu + 0 * pad_mu). The pads' spinning friction (build_finger) gives
+    // the pad-object pair spinning = pad_spinning_friction_m * mu exactly. The spinning row is
+    // only created where the pair's rolling coefficient is > 0 (convertContact).
+    table->setRollingFriction(o.rolling_friction_m / o.mu);
     if (o.mu_kinetic > 0.0 && o.mu_kinetic < o.mu) {
       solver->set_kinetic_friction(object, o.mu_kinetic / o.mu, spec.world.sliding_speed_m_s);
     }
@@ -312,6 +334,10 @@ struct PinchScene::Impl {
     btRigidBody* pad_body = add_body(pad_mass, compound, to_bt(T_W_F), inertia, kGroupFinger,
                                      kGroupObject | kGroupTable);
     pad_body->setFriction(h.pad_mu);
+    // Soft-finger contact (see build_object for Bullet's combine rule): the pad-object pair
+    // gets spinning = pad_spinning_friction_m * mu and rolling = object.rolling_friction_m.
+    pad_body->setSpinningFriction(h.pad_spinning_friction_m);
+    pad_body->setRollingFriction(spec.object.rolling_friction_m / spec.object.mu);
     pad_body->setRestitution(0.0);
     if (h.pad_stiffness_N_per_m > 0.0) {
       pad_body->setContactStiffnessAndDamping(h.pad_stiffness_N_per_m, h.pad_damping_N_s_per_m);
