@@ -4,12 +4,12 @@
 #include "engine/input_error.h"
 #include "engine/mass_properties.h"
 #include "engine/mesh_import.h"
+#include "engine/resting_face.h"
 
 #include <BulletCollision/CollisionShapes/btConvexHullShape.h>
 
 #include <Eigen/Eigenvalues>
 
-#include <array>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -57,39 +57,6 @@ Eigen::Matrix3d primitive_inertia(const ObjectSpec& s) {
 Eigen::Matrix3d shifted_inertia(const Eigen::Matrix3d& I_centroid, double m,
                                 const Eigen::Vector3d& c) {
   return I_centroid + m * (c.squaredNorm() * Eigen::Matrix3d::Identity() - c * c.transpose());
-}
-
-/// The facet of the mesh's full convex hull straight below `com` (its vertical projection
-/// falls inside the facet's; the lowest such facet).
-std::array<Eigen::Vector3d, 3> resting_facet(const TriangleMesh& mesh, const Eigen::Vector3d& com) {
-  const TriangleMesh full = convex_hull_mesh(mesh.vertices_m);
-  auto cross2 = [](const Eigen::Vector2d& u, const Eigen::Vector2d& v) {
-    return u.x() * v.y() - u.y() * v.x();
-  };
-  double best_z = std::numeric_limits<double>::infinity();
-  std::array<Eigen::Vector3d, 3> best{};
-  for (const auto& t : full.triangles) {
-    const Eigen::Vector3d& a = full.vertices_m[t[0]];
-    const Eigen::Vector3d& b = full.vertices_m[t[1]];
-    const Eigen::Vector3d& d = full.vertices_m[t[2]];
-    const Eigen::Vector3d n = (b - a).cross(d - a);
-    if (n.z() >= 0.0) continue;  // not facing down
-    const Eigen::Vector2d P = com.head<2>(), A = a.head<2>(), B = b.head<2>(), D = d.head<2>();
-    const double d1 = cross2(B - A, P - A), d2 = cross2(D - B, P - B), d3 = cross2(A - D, P - D);
-    const bool inside = (d1 >= 0 && d2 >= 0 && d3 >= 0) || (d1 <= 0 && d2 <= 0 && d3 <= 0);
-    if (!inside) continue;
-    // Height of the facet's plane below the centre of mass.
-    const double z = a.z() - (n.x() * (com.x() - a.x()) + n.y() * (com.y() - a.y())) / n.z();
-    if (z < best_z) {
-      best_z = z;
-      best = {a, b, d};
-    }
-  }
-  if (!std::isfinite(best_z)) {
-    // The centre of mass projects outside the hull's footprint: no facet below it.
-    return {full.vertices_m[0], full.vertices_m[0], full.vertices_m[0]};
-  }
-  return best;
 }
 
 }  // namespace
@@ -164,17 +131,16 @@ BulletObjectShape build_object_shape(const ObjectSpec& spec, double margin_m) {
       for (ConvexPart& part : decompose_convex(mesh, settings)) hulls.push_back(std::move(part.points_m));
     } else {
       hulls.push_back(convex_hull_points(mesh, spec.hull_max_vertices));
-      // Keep the facet the object rests on: the simplified hull drops vertices, and for a
+      // Keep the face the object rests on: the simplified hull drops vertices, and for a
       // round scan (fruit, balls) it then rests on a facet or edge that does not carry the
-      // centre of mass, so it rolls or rocks off. Add the three vertices of the full hull's
-      // facet below the centre of mass (in the mesh file's pose, z up, as scanned) to the
-      // simplified hull; the simplified points lie inside the full hull, so that facet is a
-      // face of the collision hull too.
-      const std::array<Eigen::Vector3d, 3> facet =
-          resting_facet(mesh, mp.com_m + spec.com_offset_m);
-      for (const Eigen::Vector3d& p : facet) hulls.back().push_back(p);
-      const Eigen::Vector3d n = (facet[1] - facet[0]).cross(facet[2] - facet[0]);
-      if (n.norm() > 0.0 && n.z() < 0.0) out.rest_normal_O = n.normalized();
+      // centre of mass, so it rolls or rocks off. The corners of the full hull's resting face
+      // (the stable face nearest the mesh file's down, -z, as scanned; resting_face.h) are
+      // added to the simplified hull; the simplified points lie inside the full hull, so that
+      // face is a face of the collision hull too.
+      const RestingFace rest =
+          resting_face(mesh.vertices_m, mp.com_m + spec.com_offset_m, -Eigen::Vector3d::UnitZ());
+      for (const Eigen::Vector3d& p : rest.support_points_m) hulls.back().push_back(p);
+      out.rest_normal_O = rest.normal;
     }
     for (const auto& points : hulls) {
       auto hull = std::make_unique<btConvexHullShape>();

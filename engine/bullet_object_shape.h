@@ -25,8 +25,8 @@ struct BulletObjectShape {
   Eigen::Vector3d aabb_min_O = Eigen::Vector3d::Zero();  ///< bounds of the geometry in O
   Eigen::Vector3d aabb_max_O = Eigen::Vector3d::Zero();
   std::vector<Eigen::Vector3d> surface_points_O;  ///< mesh vertices (empty for primitives)
-  /// Outward normal, in O, of the facet the object rests on: for a convex-hull mesh the facet
-  /// of its full hull below the centre of mass (kept in the collision hull); -z otherwise.
+  /// Outward normal, in O, of the face the object rests on: for a convex-hull mesh its full
+  /// hull's resting face (resting_face.h; kept in the collision hull); -z otherwise.
   Eigen::Vector3d rest_normal_O = -Eigen::Vector3d::UnitZ();
 };
 

@@ -45,7 +45,7 @@ struct ObjectSpec {
   double mesh_scale_to_m = 1.0;
   MeshCollision mesh_collision = MeshCollision::convex_hull;
   /// Per convex hull. A single convex hull (MeshCollision::convex_hull) additionally keeps the
-  /// three vertices of the full hull's facet below the centre of mass, the facet it rests on.
+  /// corners of the full hull's resting face (resting_face.h).
   int hull_max_vertices = 64;
 
   double mass_kg = 0.1;

@@ -172,9 +172,9 @@ struct PinchScene::Impl {
     // the yawed collision shape (its support points along the world axes), not the box of the
     // rotated mesh bounds, which overestimates the width at yaws between the mesh axes.
     Eigen::Isometry3d T_W_O = Eigen::Isometry3d::Identity();
-    // A scan rests on the facet of its hull below the centre of mass, which is a degree or
-    // so off the mesh's xy plane: the object is first tilted (smallest rotation) so that
-    // facet lies flat, then yawed, so it starts at rest instead of tipping and rolling onto it.
+    // A scan rests on its hull's resting face (resting_face.h), a few degrees at most off the
+    // mesh's xy plane: the object is first tilted (smallest rotation) so that face lies flat,
+    // then yawed, so it starts at rest instead of tipping and rolling onto it.
     const Eigen::Matrix3d R_tilt =
         Eigen::Quaterniond::FromTwoVectors(object_shape.rest_normal_O, -Eigen::Vector3d::UnitZ())
             .toRotationMatrix();
@@ -481,10 +481,14 @@ struct PinchScene::Impl {
     }
   }
 
+  Eigen::Isometry3d pad_pose_W(int pad) const {
+    return to_eigen(pads[pad]->getWorldTransform()) * T_F_P[pad];
+  }
+
   void pad_contacts(int pad, std::vector<TactileContact>& out) const {
     out.clear();
     const btRigidBody* finger = pads[pad];
-    const Eigen::Isometry3d T_W_P = to_eigen(finger->getWorldTransform()) * T_F_P[pad];
+    const Eigen::Isometry3d T_W_P = pad_pose_W(pad);
     const Eigen::Isometry3d T_P_W = T_W_P.inverse();
     const double inv_dt = 1.0 / spec.world.time_step_s;
     const HandSpec& h = spec.hand;
@@ -593,6 +597,10 @@ Eigen::Isometry3d PinchScene::initial_hand_pose_W() const { return impl_->initia
 void PinchScene::pad_contacts(int pad, std::vector<TactileContact>& out) const {
   if (pad != 0 && pad != 1) throw std::invalid_argument("pad_contacts: pad must be 0 or 1");
   impl_->pad_contacts(pad, out);
+}
+Eigen::Isometry3d PinchScene::pad_pose_W(int pad) const {
+  if (pad != 0 && pad != 1) throw std::invalid_argument("pad_pose_W: pad must be 0 or 1");
+  return impl_->pad_pose_W(pad);
 }
 Wrench PinchScene::wrist_wrench() const { return impl_->wrist_wrench(); }
 

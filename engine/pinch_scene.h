@@ -95,6 +95,8 @@ class PinchScene final {
   /// Ideal, untared wrench of the hand on the arm, sensor frame S, from the last step.
   [[nodiscard]] Wrench wrist_wrench() const;
   [[nodiscard]] BodyState object_state() const;
+  /// Pose of pad `pad`'s frame P (contact_record.h) in the world, from the last step.
+  [[nodiscard]] Eigen::Isometry3d pad_pose_W(int pad) const;
   /// Actual hand frame pose (from the palm body).
   [[nodiscard]] Eigen::Isometry3d hand_pose_W() const;
   /// Gap between the two pad surfaces [m].
