@@ -190,6 +190,58 @@ void collect_sweep(const std::filesystem::path& file, const toml::table& table,
   }
 }
 
+constexpr const char* kTraceTrialsKey = "report.trace_trials";
+
+/// Appends trial index `value` (written as `text`) to `trials`; refuses a negative or
+/// fractional index and one listed twice. The range is checked once the sweep is known.
+void add_trace_trial(std::vector<std::uint64_t>& trials, double value, const std::string& text,
+                     const std::string& origin) {
+  if (!(value >= 0.0 && value == std::floor(value) && value < 9e15)) {
+    fail(origin, kTraceTrialsKey, text + ": expected a trial index (an integer >= 0)");
+  }
+  const auto trial = static_cast<std::uint64_t>(value);
+  if (std::find(trials.begin(), trials.end(), trial) != trials.end()) {
+    fail(origin, kTraceTrialsKey, text + ": listed twice");
+  }
+  trials.push_back(trial);
+}
+
+/// report.trace_trials = [i, j, ...] from the file: a list of integers.
+std::vector<std::uint64_t> trace_trials_of(const std::filesystem::path& file,
+                                           const toml::node& node) {
+  const toml::array* list = node.as_array();
+  if (!list) {
+    fail(where(file, node), kTraceTrialsKey, "expected a list of trial indices, e.g. [0, 12]");
+  }
+  std::vector<std::uint64_t> trials;
+  for (const toml::node& item : *list) {
+    std::ostringstream text;
+    item.visit([&](const auto& n) { text << n; });
+    const toml::value<std::int64_t>* index = item.as_integer();
+    add_trace_trial(trials, index ? static_cast<double>(index->get()) : -1.0, text.str(),
+                    where(file, item));
+  }
+  return trials;
+}
+
+/// Every trace trial must be a trial of `e` (0 <= index < trial_count()).
+void check_trace_trials_in_range(const ExperimentFile& e, const std::string& origin) {
+  for (const std::uint64_t t : e.trace_trials) {
+    if (t < e.trial_count()) continue;
+    fail(origin, kTraceTrialsKey,
+         std::to_string(t) + ": no such trial; the experiment has " +
+             std::to_string(e.trial_count()) + " trials (" + std::to_string(e.group_count()) +
+             " groups x " + std::to_string(e.trials_per_group) + "), numbered 0 to " +
+             std::to_string(e.trial_count() - 1));
+  }
+}
+
+std::string list_text(const std::vector<std::uint64_t>& values) {
+  std::string text;
+  for (const std::uint64_t v : values) text += (text.empty() ? "" : ", ") + std::to_string(v);
+  return "[" + text + "]";
+}
+
 }  // namespace
 
 std::uint64_t ExperimentFile::group_count() const {
@@ -225,6 +277,7 @@ ExperimentFile load_experiment(const std::filesystem::path& path,
   ExperimentFile e;
   e.path = path;
   e.name = path.stem().string();
+  std::string trace_trials_origin;
   {
     std::ifstream in(path);
     std::ostringstream os;
@@ -259,6 +312,11 @@ ExperimentFile load_experiment(const std::filesystem::path& path,
       if (!t) fail(where(path, node), "report", "expected a table");
       for (const auto& [rk, rn] : *t) {
         const std::string key = "report." + std::string(rk.str());
+        if (key == kTraceTrialsKey) {
+          e.trace_trials = trace_trials_of(path, rn);
+          trace_trials_origin = where(path, rn);
+          continue;
+        }
         const auto text = rn.value<std::string>();
         if (!text) fail(where(path, rn), key, "expected text");
         if (key == "report.table") {
@@ -270,7 +328,7 @@ ExperimentFile load_experiment(const std::filesystem::path& path,
         } else if (key == "report.key") {
           e.report_key = *text;
         } else {
-          fail(where(path, rn), key, "unknown key (valid: table, key)");
+          fail(where(path, rn), key, "unknown key (valid: table, key, trace_trials)");
         }
       }
     } else if (section == "sweep") {
@@ -292,6 +350,11 @@ ExperimentFile load_experiment(const std::filesystem::path& path,
                      "\": expected one of the [sweep] keys");
   }
 
+  check_trace_trials_in_range(e, trace_trials_origin);
+  const std::uint64_t file_groups = e.group_count();
+  const std::uint64_t file_trials_per_group = e.trials_per_group;
+  bool trace_trials_set = false;
+
   // --set KEY=VALUE: the one value replaces a fixed, swept or random key.
   if (!overrides.empty()) e.text += "\n# --set overrides\n";
   for (const std::string& o : overrides) {
@@ -307,6 +370,20 @@ ExperimentFile load_experiment(const std::filesystem::path& path,
       }
       (key == "experiment.seed" ? e.seed : e.trials_per_group) =
           static_cast<std::uint64_t>(std::get<double>(v.value));
+    } else if (key == kTraceTrialsKey) {
+      const std::string origin = "--set";
+      std::vector<double> values;
+      if (const auto* list = std::get_if<std::vector<double>>(&v.value)) {
+        values = *list;
+      } else if (v.is_number()) {
+        values = {std::get<double>(v.value)};
+      } else {
+        fail(origin, key, v.to_text() + ": expected a list of trial indices, e.g. [0, 12]");
+      }
+      e.trace_trials.clear();
+      for (const double x : values) add_trace_trial(e.trace_trials, x, format_number(x), origin);
+      trace_trials_origin = origin;
+      trace_trials_set = true;
     } else {
       if (key.ends_with(".mesh") && v.is_text()) {
         v.value = std::filesystem::absolute(std::get<std::string>(v.value)).lexically_normal().string();
@@ -327,6 +404,20 @@ ExperimentFile load_experiment(const std::filesystem::path& path,
     }
     e.text += key + " = " + v.to_text() + "\n";
   }
+  // Trial t is trial t % trials_per_group of group t / trials_per_group: once the grid or the
+  // trials per group change, the file's indices would name other trials.
+  if (!trace_trials_set && !e.trace_trials.empty() &&
+      (e.group_count() != file_groups || e.trials_per_group != file_trials_per_group)) {
+    e.trace_trials_dropped =
+        trace_trials_origin + ": report.trace_trials = " + list_text(e.trace_trials) +
+        " not traced: --trials or --set changed the numbering of the trials (" +
+        std::to_string(e.group_count()) + " groups x " + std::to_string(e.trials_per_group) +
+        ", the file has " + std::to_string(file_groups) + " x " +
+        std::to_string(file_trials_per_group) +
+        "); choose others with --set report.trace_trials=[...]";
+    e.trace_trials.clear();
+  }
+  check_trace_trials_in_range(e, trace_trials_origin);
   // A --set that fixed the report's axis leaves nothing to lay the paper table out by.
   if (e.report_table != PaperTable::none && !swept(e.report_key)) e.report_table = PaperTable::none;
   return e;

@@ -5,7 +5,9 @@
 //   [world] [hand] [object] [scene] [protocol] [sensors.*] [grip] [policy] [force_controller]
 //                 fixed values, by dotted key (see `griplab list keys`)
 //   [sweep]       grid axes: "key" = [v1, v2, ...] or { start, stop, step }
-//   [report]      table = "bands" (a paper-layout table appended to summary.md), key = "..."
+//   [report]      table = "bands" (a paper-layout table appended to summary.md), key = "...",
+//                 trace_trials = [i, j, ...] (trials whose force traces are overlaid in
+//                 plots/traces.svg after a run, experiments/trace_overlay.h)
 //   [random]      per-trial draws: "key" = { relative = r } | { uniform = [lo, hi] } |
 //                 { normal = [mean, std], min = lo, max = hi } | { log_uniform = [lo, hi] } |
 //                 { choice = [a, b, ...] }
@@ -53,6 +55,12 @@ struct ExperimentFile {
   std::string text;                 ///< the file's text followed by the --set overrides
   PaperTable report_table = PaperTable::none;
   std::string report_key;           ///< the swept key the paper table is laid out by
+  /// Trial indices to trace after an unsharded run, each < trial_count(), none twice.
+  std::vector<std::uint64_t> trace_trials;
+  /// Set (to one line for the user) when the file's trace_trials were dropped because
+  /// --trials or --set changed how the trials are numbered, so that the indices would name
+  /// other trials; a `--set report.trace_trials=[...]` chooses trials of the new numbering.
+  std::string trace_trials_dropped;
 
   [[nodiscard]] std::uint64_t group_count() const;
   [[nodiscard]] std::uint64_t trial_count() const { return group_count() * trials_per_group; }
@@ -65,7 +73,8 @@ struct ExperimentFile {
 [[nodiscard]] std::filesystem::path find_experiment(const std::string& name_or_path);
 
 /// Loads and flattens an experiment file and applies `--set KEY=VALUE` overrides (a set on a
-/// swept or random key replaces it with the one value). Throws InputError (file:line or key).
+/// swept or random key replaces it with the one value; `report.trace_trials` takes a list).
+/// Throws InputError (file:line or key).
 [[nodiscard]] ExperimentFile load_experiment(const std::filesystem::path& path,
                                              const std::vector<std::string>& overrides);
 

@@ -9,6 +9,7 @@
 #include "experiments/report_writers.h"
 #include "experiments/result_store.h"
 #include "experiments/sweep_runner.h"
+#include "experiments/trace_overlay.h"
 #include "experiments/trace_writer.h"
 #include "policies/policy_registry.h"
 
@@ -61,6 +62,30 @@ void append_paper_table(const Experiment& e, const std::filesystem::path& out_di
   std::ostringstream text;
   text << in.rdbuf() << table;
   write_file_atomically(out_dir / "summary.md", text.str());
+}
+
+/// After an unsharded, finished run: the force traces of `[report] trace_trials`
+/// (experiments/trace_overlay.h). Only reads the experiment and writes traces/ and
+/// plots/traces.*, so the run's other outputs are the same with and without it.
+void trace_after_run(const Experiment& e, const RunOptions& o, const RunSummary& s) {
+  const ExperimentFile& file = e.file();
+  if (!file.trace_trials_dropped.empty() && !o.quiet) {
+    std::cerr << "griplab: " << file.trace_trials_dropped << "\n";
+  }
+  if (file.trace_trials.empty() || s.interrupted) return;
+  if (o.shard_count != 1) {
+    if (!o.quiet) {
+      std::cerr << "griplab: report.trace_trials: not traced in a shard; `griplab trace "
+                << e.name() << " --trial I ...` draws them\n";
+    }
+    return;
+  }
+  const TraceOverlayResult r =
+      write_trace_overlay(e, file.trace_trials, s.out_dir, {.jobs = o.jobs});
+  if (o.quiet) return;
+  std::cerr << "griplab: traced " << r.rows.size() << " trials -> "
+            << (r.figure.empty() ? r.script : r.figure).string() << "\n";
+  if (!r.note.empty()) std::cerr << "griplab: " << r.note << "\n";
 }
 
 Experiment load(const std::string& name, const std::vector<std::string>& sets,
@@ -145,11 +170,12 @@ int main(int argc, char** argv) {
   run->add_flag("--resume", resume, "finish an interrupted run in --out");
   run->add_flag("--quiet", quiet, "no progress bar, no table");
 
-  std::uint64_t trace_trial = 0;
-  CLI::App* trace = app.add_subcommand("trace", "run one trial and write its time series");
+  std::vector<std::uint64_t> trace_trials;
+  CLI::App* trace = app.add_subcommand(
+      "trace", "run trials and write their time series (several: overlaid in one figure)");
   trace->add_option("experiment", experiment, "experiment file or name")->required();
   trace->add_option("--set", sets, "override a value: KEY=VALUE");
-  trace->add_option("--trial", trace_trial, "trial index");
+  trace->add_option("--trial", trace_trials, "trial index (default 0); repeat for an overlay");
   trace->add_option("--out", out_dir, "output directory (default runs/NAME-trace)");
 
   std::vector<std::string> shard_dirs;
@@ -184,6 +210,7 @@ int main(int argc, char** argv) {
       if (mpi.is_worker()) return mpi.serve_trials(e, o);
       const RunSummary s = mpi.active() ? mpi.run_sweep(e, o) : run_sweep(e, o);
       append_paper_table(e, s.out_dir);
+      trace_after_run(e, o, s);
       if (!quiet) {
         print_file(s.out_dir / "summary.md");
         std::cerr << "griplab: " << s.finished << "/" << s.shard_trials << " trials in "
@@ -196,10 +223,20 @@ int main(int argc, char** argv) {
       Experiment e = load(experiment, sets, std::nullopt, std::nullopt);
       const std::filesystem::path dir =
           out_dir.empty() ? std::filesystem::path("runs") / (e.name() + "-trace") : std::filesystem::path(out_dir);
-      const TraceResult r = write_trace(e, trace_trial, dir);
-      std::cout << "trial " << trace_trial << ": " << engine::to_string(r.row.outcome)
-                << " (peak grip " << format_number(r.row.metrics.peak_grip_N) << " N, slip "
-                << format_number(r.row.metrics.slip_mm) << " mm) -> " << r.csv.string() << "\n";
+      const auto print_row = [](const TrialRow& row, const std::filesystem::path& csv) {
+        std::cout << "trial " << row.trial << ": " << engine::to_string(row.outcome)
+                  << " (peak grip " << format_number(row.metrics.peak_grip_N) << " N, slip "
+                  << format_number(row.metrics.slip_mm) << " mm) -> " << csv.string() << "\n";
+      };
+      if (trace_trials.size() <= 1) {
+        const TraceResult r = write_trace(e, trace_trials.empty() ? 0 : trace_trials[0], dir);
+        print_row(r.row, r.csv);
+        if (!r.note.empty()) std::cerr << "griplab: " << r.note << "\n";
+        return 0;
+      }
+      const TraceOverlayResult r = write_trace_overlay(e, trace_trials, dir);
+      for (std::size_t i = 0; i < r.rows.size(); ++i) print_row(r.rows[i], r.csvs[i]);
+      std::cout << "overlay -> " << (r.figure.empty() ? r.script : r.figure).string() << "\n";
       if (!r.note.empty()) std::cerr << "griplab: " << r.note << "\n";
       return 0;
     }
@@ -213,7 +250,14 @@ int main(int argc, char** argv) {
     if (check->parsed()) {
       Experiment e = load(check_file, sets, std::nullopt, std::nullopt);
       std::cout << e.file().path.string() << ": ok, " << e.file().group_count() << " groups x "
-                << e.file().trials_per_group << " trials = " << e.trial_count() << " trials\n";
+                << e.file().trials_per_group << " trials = " << e.trial_count() << " trials";
+      for (std::size_t i = 0; i < e.file().trace_trials.size(); ++i) {
+        std::cout << (i == 0 ? "; traces trials " : ", ") << e.file().trace_trials[i];
+      }
+      std::cout << "\n";
+      if (!e.file().trace_trials_dropped.empty()) {
+        std::cerr << "griplab: " << e.file().trace_trials_dropped << "\n";
+      }
       return 0;
     }
   } catch (const InputError& e) {

@@ -12,7 +12,9 @@
 //   outcomes        one stacked bar per group: held, slipped, damaged, invalid trials
 //
 // Without gnuplot the scripts and data are still written and PlotResult::note says so (once).
+// The overlaid force traces of chosen trials (plots/traces.*) are trace_overlay.h's.
 
+#include "experiments/gnuplot_figure.h"
 #include "experiments/report_writers.h"
 #include "experiments/run_context.h"
 
@@ -21,10 +23,6 @@
 #include <vector>
 
 namespace griplab::experiments {
-
-/// The gnuplot the build found (GRIPLAB_GNUPLOT) if it is executable, else the first
-/// `gnuplot` on PATH, else an empty path.
-[[nodiscard]] std::filesystem::path find_gnuplot();
 
 struct PlotOptions {
   std::filesystem::path gnuplot = find_gnuplot();  ///< empty or missing: write scripts only

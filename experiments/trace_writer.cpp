@@ -1,40 +1,46 @@
 #include "experiments/trace_writer.h"
 
 #include "engine/input_error.h"
+#include "experiments/gnuplot_figure.h"
 #include "experiments/number_format.h"
-#include "experiments/plots.h"
 #include "experiments/report_writers.h"
 
-#include <cstdlib>
-#include <fstream>
-#include <sstream>
+#include <algorithm>
+#include <stdexcept>
 
 namespace griplab::experiments {
 
-TraceResult write_trace(const Experiment& experiment, std::uint64_t trial,
-                        const std::filesystem::path& dir) {
-  if (trial >= experiment.trial_count()) {
-    throw InputError("--trial " + std::to_string(trial) + ": the experiment has " +
-                     std::to_string(experiment.trial_count()) + " trials (0 to " +
-                     std::to_string(experiment.trial_count() - 1) + ")");
-  }
+int trace_column(std::string_view name) {
+  const auto it = std::find(kTraceColumns.begin(), kTraceColumns.end(), name);
+  if (it == kTraceColumns.end()) throw std::logic_error("no trace column " + std::string(name));
+  return static_cast<int>(it - kTraceColumns.begin()) + 1;
+}
+
+void check_trace_trial(const Experiment& experiment, std::uint64_t trial) {
+  if (trial < experiment.trial_count()) return;
+  throw InputError("--trial " + std::to_string(trial) + ": the experiment has " +
+                   std::to_string(experiment.trial_count()) + " trials (0 to " +
+                   std::to_string(experiment.trial_count() - 1) + ")");
+}
+
+TrialRow write_trace_csv(const Experiment& experiment, std::uint64_t trial,
+                         const std::filesystem::path& file) {
+  check_trace_trial(experiment, trial);
   std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  TraceResult r;
-  r.csv = dir / "trace.csv";
-  const std::filesystem::path tmp = dir / "trace.csv.tmp";
-  std::ofstream out(tmp);
-  if (ec || !out) throw InputError(dir.string() + ": cannot write the trace directory");
-  out << "t_s,phase,wrist_fx_N,wrist_fy_N,wrist_fz_N,wrist_tx_Nm,wrist_ty_Nm,wrist_tz_Nm,load_N,"
-         "desired_grip_N,actuator_N,pad0_normal_N,pad0_shear_x_N,pad0_shear_y_N,pad1_normal_N,"
-         "pad1_shear_x_N,pad1_shear_y_N,pad0_ideal_normal_N,pad1_ideal_normal_N,object_x_m,"
-         "object_y_m,object_z_m,hand_z_m,slip_mm\n";
+  std::filesystem::create_directories(file.parent_path(), ec);
+  if (ec) throw InputError(file.parent_path().string() + ": cannot write the trace directory");
+  AtomicFile out(file);
   std::string line;
+  for (std::size_t i = 0; i < kTraceColumns.size(); ++i) {
+    line += i == 0 ? "" : ",";
+    line += kTraceColumns[i];
+  }
+  out.stream() << line << '\n';
   const auto field = [&](double x) {
     line += ',';
     append_number(line, x);
   };
-  r.row = experiment.run_traced(trial, [&](const TraceSample& s) {
+  TrialRow row = experiment.run_traced(trial, [&](const TraceSample& s) {
     line.clear();
     append_number(line, s.t_s);
     line += ',';
@@ -55,37 +61,42 @@ TraceResult write_trace(const Experiment& experiment, std::uint64_t trial,
     field(s.hand_p_W.z());
     field(s.slip_mm);
     line += '\n';
-    out << line;
+    out.stream() << line;
   });
-  out.close();
-  std::filesystem::rename(tmp, r.csv);
+  out.commit();
+  return row;
+}
 
-  std::ostringstream gp;
-  gp << "# griplab trace of " << experiment.name() << " trial " << trial << " ("
-     << engine::to_string(r.row.outcome) << ")\n"
-     << "set datafile separator ','\nset key top left\nset grid\n"
-     << "set xlabel 'time [s]'\nset ylabel 'force [N]'\n"
-     << "set title '" << experiment.name() << " trial " << trial << ": "
-     << engine::to_string(r.row.outcome) << "'\n"
-     << "plot 'trace.csv' using 1:9 with lines lw 2 title 'wrist load F_L', \\\n"
-     << "     '' using 1:10 with lines lw 2 title 'desired grip F_{GP}', \\\n"
-     << "     '' using 1:12 with lines title 'pad 0 normal (measured)', \\\n"
-     << "     '' using 1:15 with lines title 'pad 1 normal (measured)'\n";
-  const std::string plot = gp.str();
-  write_file_atomically(dir / "trace.gp", plot);
+TraceResult write_trace(const Experiment& experiment, std::uint64_t trial,
+                        const std::filesystem::path& dir) {
+  TraceResult r;
+  r.csv = dir / "trace.csv";
+  r.row = write_trace_csv(experiment, trial, r.csv);
+
+  const auto using_column = [](std::string_view name) {
+    return "using 1:" + std::to_string(trace_column(name));
+  };
+  const std::string title = experiment.name() + " trial " + std::to_string(trial) + ": " +
+                            std::string(engine::to_string(r.row.outcome));
+  const std::string plot =
+      "plot 'trace.csv' " + using_column("load_N") +
+      " with lines lw 2 title 'wrist load F_L', \\\n     '' " + using_column("desired_grip_N") +
+      " with lines lw 2 title 'desired grip F_GP', \\\n     '' " + using_column("pad0_normal_N") +
+      " with lines title 'pad 0 normal (measured)', \\\n     '' " + using_column("pad1_normal_N") +
+      " with lines title 'pad 1 normal (measured)'\n";
+  const std::string script = "# griplab trace of " + title + "\n" +
+                             "set datafile separator ','\nset key top left\nset grid\n" +
+                             "set xlabel 'time [s]'\nset ylabel 'force [N]'\n" +
+                             "set title " + gnuplot_string(title) + "\n" +
+                             render_lines("trace", plot, 1000, 600);
+  write_file_atomically(dir / "trace.gp", script);
   const std::filesystem::path gnuplot = find_gnuplot();
-  if (gnuplot.empty()) {
+  if (!can_run_gnuplot(gnuplot)) {
     r.note = "gnuplot not found: wrote trace.gp only";
     return r;
   }
-  for (const auto& [term, ext] : {std::pair{"svg size 1000,600", "svg"},
-                                  std::pair{"pngcairo size 1000,600", "png"}}) {
-    std::ostringstream cmd;
-    cmd << "cd '" << dir.string() << "' && '" << gnuplot.string() << "' -e \"set terminal "
-        << term << "; set output 'trace." << ext << "'\" trace.gp > trace.log 2>&1";
-    if (std::system(cmd.str().c_str()) != 0) r.note = "gnuplot failed: see " + (dir / "trace.log").string();
-  }
-  r.figure = dir / "trace.svg";
+  r.note = render_figure(gnuplot, dir, "trace");
+  if (r.note.empty()) r.figure = dir / "trace.svg";
   return r;
 }
 

@@ -28,9 +28,11 @@ if(TARGET engine_mesh_import_test)
 endif()
 
 # Tests that run the griplab command line need it built.
-if(TARGET experiments_cli_determinism_test)
-  add_dependencies(experiments_cli_determinism_test griplab)
-endif()
+foreach(target experiments_cli_determinism_test experiments_cli_trace_trials_test)
+  if(TARGET ${target})
+    add_dependencies(${target} griplab)
+  endif()
+endforeach()
 
 # Under mpirun, trials.csv equals a single-process run's (experiments/mpi_runner.h).
 if(MPI_FOUND AND MPIEXEC_EXECUTABLE)
