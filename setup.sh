@@ -33,7 +33,10 @@ jobs=$(nproc 2>/dev/null || echo 2)
 build=${GRIPLAB_BUILD_DIR:-build}
 werror=OFF
 [ "${CI:-}" = "true" ] && werror=ON
-cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DGRIPLAB_WERROR=$werror >/dev/null
+# GRIPLAB_SANITIZE=ON builds with AddressSanitizer + UBSan (use its own GRIPLAB_BUILD_DIR).
+sanitize=${GRIPLAB_SANITIZE:-OFF}
+cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DGRIPLAB_WERROR=$werror \
+  -DGRIPLAB_SANITIZE="$sanitize" >/dev/null
 cmake --build "$build" -j "$jobs"
 
 case "$mode" in
