@@ -33,10 +33,11 @@ jobs=$(nproc 2>/dev/null || echo 2)
 build=${GRIPLAB_BUILD_DIR:-build}
 werror=OFF
 [ "${CI:-}" = "true" ] && werror=ON
-# GRIPLAB_SANITIZE=ON builds with AddressSanitizer + UBSan (use its own GRIPLAB_BUILD_DIR).
+# GRIPLAB_SANITIZE=ON builds with AddressSanitizer + UBSan and only the unit suites (give it
+# its own GRIPLAB_BUILD_DIR).
 sanitize=${GRIPLAB_SANITIZE:-OFF}
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DGRIPLAB_WERROR=$werror \
-  -DGRIPLAB_SANITIZE="$sanitize" >/dev/null
+  -DGRIPLAB_SANITIZE="$sanitize" -DGRIPLAB_UNIT_TESTS_ONLY="$sanitize" >/dev/null
 cmake --build "$build" -j "$jobs"
 
 case "$mode" in

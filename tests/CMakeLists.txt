@@ -15,7 +15,15 @@ function(griplab_test source)
   gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${folder})
 endfunction()
 
-foreach(folder engine policies experiments validation)
+# GRIPLAB_UNIT_TESTS_ONLY (the sanitizer build of .ci/run): the unit suites only, without the
+# validation simulations and the benchmarks.
+option(GRIPLAB_UNIT_TESTS_ONLY "Build only the engine, policy and experiment unit tests" OFF)
+set(test_folders engine policies experiments)
+if(NOT GRIPLAB_UNIT_TESTS_ONLY)
+  list(APPEND test_folders validation)
+endif()
+
+foreach(folder ${test_folders})
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*_test.cpp)
   foreach(source ${sources})
     griplab_test(${source})
@@ -45,7 +53,7 @@ if(MPI_FOUND AND MPIEXEC_EXECUTABLE)
 endif()
 
 find_package(benchmark QUIET)
-if(benchmark_FOUND)
+if(benchmark_FOUND AND NOT GRIPLAB_UNIT_TESTS_ONLY)
   file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/*_bench.cpp)
   foreach(source ${bench_sources})
     get_filename_component(name ${source} NAME_WE)
