@@ -1,5 +1,7 @@
 // Sweep throughput against worker threads: trials/s of a rigid sweep (the real critical_mu
-// experiment, 30 trials, shortened) through Experiment + run_sweep, reports included, with
+// experiment, 4 trials per group = 120 trials, shortened) through Experiment + run_sweep,
+// reports included (long enough that the serial report writing and the last trial running
+// alone weigh little, as in a real sweep; with 30 trials they cost about 10 %), with
 // --jobs 1 and 2, and the speed-up of 2 over 1 printed at the end (medians when run with
 // --benchmark_repetitions=N, N > 1; the machine may be shared, so use repetitions, and
 // interleave them so that a busy spell does not hit one side only).
@@ -24,10 +26,12 @@ namespace {
 namespace fs = std::filesystem;
 using griplab::experiments::Experiment;
 
-/// critical_mu with a 0.5 s hold instead of 5 s: 3.4 s simulated, about 0.3 s a trial.
+/// critical_mu with a 0.5 s hold instead of 5 s (3.4 s simulated, about 0.4 s a trial) and
+/// 4 trials per group.
 Experiment short_critical_mu() {
   return Experiment(griplab::experiments::load_experiment(
-      griplab::experiments::find_experiment("critical_mu"), {"protocol.hold_s=0.5"}));
+      griplab::experiments::find_experiment("critical_mu"),
+      {"protocol.hold_s=0.5", "experiment.trials_per_group=4"}));
 }
 
 /// One whole sweep per iteration into a fresh run directory (created and removed untimed).
