@@ -87,14 +87,12 @@ BulletObjectShape build_object_shape(const ObjectSpec& spec, double margin_m) {
     case ShapeKind::box: {
       primitive = std::make_unique<btBoxShape>(to_bt(spec.size_m * 0.5));
       out.volume_m3 = spec.size_m.prod();
-      out.aabb_max_O = spec.size_m * 0.5;
       break;
     }
     case ShapeKind::sphere: {
       const double r = spec.size_m[0];
       primitive = std::make_unique<btSphereShape>(r);
       out.volume_m3 = 4.0 / 3.0 * std::numbers::pi * r * r * r;
-      out.aabb_max_O = Eigen::Vector3d::Constant(r);
       break;
     }
     case ShapeKind::cylinder: {
@@ -102,14 +100,12 @@ BulletObjectShape build_object_shape(const ObjectSpec& spec, double margin_m) {
       const double h = spec.size_m[2];
       primitive = std::make_unique<btCylinderShapeZ>(btVector3(r, r, 0.5 * h));
       out.volume_m3 = std::numbers::pi * r * r * h;
-      out.aabb_max_O = Eigen::Vector3d(r, r, 0.5 * h);
       break;
     }
     case ShapeKind::mesh: break;
   }
   if (primitive) {
     I_centroid_O = primitive_inertia(spec);
-    out.aabb_min_O = -out.aabb_max_O;
     // A sphere's margin is its radius; every other primitive gets the world's margin.
     if (spec.shape != ShapeKind::sphere) primitive->setMargin(margin_m);
     out.children.push_back(std::move(primitive));
@@ -121,8 +117,6 @@ BulletObjectShape build_object_shape(const ObjectSpec& spec, double margin_m) {
     out.volume_m3 = mp.volume_m3;
     centroid_O = mp.com_m;
     I_centroid_O = mp.inertia_com_kgm2;
-    out.aabb_min_O = mesh.min_corner_m();
-    out.aabb_max_O = mesh.max_corner_m();
     out.surface_points_O = mesh.vertices_m;
     std::vector<std::vector<Eigen::Vector3d>> hulls;
     if (spec.mesh_collision == MeshCollision::decomposition) {

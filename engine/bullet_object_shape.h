@@ -22,8 +22,6 @@ struct BulletObjectShape {
   Eigen::Isometry3d T_O_B = Eigen::Isometry3d::Identity();  ///< body frame in shape frame
   Eigen::Vector3d principal_inertia_kgm2 = Eigen::Vector3d::Ones();
   double volume_m3 = 0.0;
-  Eigen::Vector3d aabb_min_O = Eigen::Vector3d::Zero();  ///< bounds of the geometry in O
-  Eigen::Vector3d aabb_max_O = Eigen::Vector3d::Zero();
   std::vector<Eigen::Vector3d> surface_points_O;  ///< mesh vertices (empty for primitives)
   /// Outward normal, in O, of the face the object rests on: for a convex-hull mesh its full
   /// hull's resting face (resting_face.h; kept in the collision hull); -z otherwise.

@@ -3,6 +3,7 @@
 #include "engine/bullet_object_shape.h"
 #include "engine/cone_friction_solver.h"
 #include "engine/input_error.h"
+#include "engine/resting_face.h"
 
 #include <btBulletDynamicsCommon.h>
 
@@ -175,9 +176,7 @@ struct PinchScene::Impl {
     // A scan rests on its hull's resting face (resting_face.h), a few degrees at most off the
     // mesh's xy plane: the object is first tilted (smallest rotation) so that face lies flat,
     // then yawed, so it starts at rest instead of tipping and rolling onto it.
-    const Eigen::Matrix3d R_tilt =
-        Eigen::Quaterniond::FromTwoVectors(object_shape.rest_normal_O, -Eigen::Vector3d::UnitZ())
-            .toRotationMatrix();
+    const Eigen::Matrix3d R_tilt = levelling_rotation(object_shape.rest_normal_O);
     T_W_O.linear() =
         Eigen::AngleAxisd(spec.object_yaw_rad, Eigen::Vector3d::UnitZ()).matrix() * R_tilt;
     Eigen::Vector3d lo = Eigen::Vector3d::Zero();

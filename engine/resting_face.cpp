@@ -39,6 +39,10 @@ std::vector<int> hull_2d(const std::vector<Eigen::Vector2d>& p) {
 
 }  // namespace
 
+Eigen::Matrix3d levelling_rotation(const Eigen::Vector3d& normal) {
+  return Eigen::Quaterniond::FromTwoVectors(normal, -Eigen::Vector3d::UnitZ()).toRotationMatrix();
+}
+
 RestingFace resting_face(const std::vector<Eigen::Vector3d>& points_m, const Eigen::Vector3d& com_m,
                          const Eigen::Vector3d& down, const RestingFaceSettings& settings) {
   const TriangleMesh hull = convex_hull_mesh(points_m);

@@ -32,6 +32,10 @@ struct RestingFaceSettings {
   double min_stability_margin_m = 2e-4;
 };
 
+/// The smallest rotation that turns a face with outward normal `normal` (unit) to face down
+/// (-z): applied to the body, it lies level on that face.
+[[nodiscard]] Eigen::Matrix3d levelling_rotation(const Eigen::Vector3d& normal);
+
 /// The stable face of the convex hull of `points_m` whose normal is closest to `down` (the
 /// direction the body was scanned or placed in, unit), for a centre of mass at `com_m`. If no
 /// face has the required margin, the face with the largest margin. Throws

@@ -236,12 +236,6 @@ void check_trace_trials_in_range(const ExperimentFile& e, const std::string& ori
   }
 }
 
-std::string list_text(const std::vector<std::uint64_t>& values) {
-  std::string text;
-  for (const std::uint64_t v : values) text += (text.empty() ? "" : ", ") + std::to_string(v);
-  return "[" + text + "]";
-}
-
 }  // namespace
 
 std::uint64_t ExperimentFile::group_count() const {
@@ -409,7 +403,7 @@ ExperimentFile load_experiment(const std::filesystem::path& path,
   if (!trace_trials_set && !e.trace_trials.empty() &&
       (e.group_count() != file_groups || e.trials_per_group != file_trials_per_group)) {
     e.trace_trials_dropped =
-        trace_trials_origin + ": report.trace_trials = " + list_text(e.trace_trials) +
+        trace_trials_origin + ": report.trace_trials = " + "[" + index_list_text(e.trace_trials) + "]" +
         " not traced: --trials or --set changed the numbering of the trials (" +
         std::to_string(e.group_count()) + " groups x " + std::to_string(e.trials_per_group) +
         ", the file has " + std::to_string(file_groups) + " x " +

@@ -39,4 +39,10 @@ std::optional<double> parse_number(std::string_view text) {
   return value;
 }
 
+std::string index_list_text(const std::vector<std::uint64_t>& values) {
+  std::string text;
+  for (const std::uint64_t v : values) text += (text.empty() ? "" : ", ") + std::to_string(v);
+  return text;
+}
+
 }  // namespace griplab::experiments

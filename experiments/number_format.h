@@ -6,9 +6,11 @@
 // (std::to_chars, round-trip shortest): 0.1 -> "0.1", 100.0 -> "100", 1e-300 -> "1e-300",
 // -0.0 -> "-0". The non-finite values are "nan", "inf" and "-inf" (the sign of a NaN is not kept).
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace griplab::experiments {
 
@@ -17,6 +19,9 @@ namespace griplab::experiments {
 
 /// Appends format_number(value) to `out` without a temporary string (for hot report loops).
 void append_number(std::string& out, double value);
+
+/// "0, 10, 20": trial indices (or other counts) for messages and titles.
+[[nodiscard]] std::string index_list_text(const std::vector<std::uint64_t>& values);
 
 /// Parses text written by format_number() (or any decimal / scientific literal, "nan", "inf",
 /// "-inf"). The whole of `text` must be the number: no spaces, no leading '+'.

@@ -1,6 +1,7 @@
 #include "experiments/trace_overlay.h"
 
 #include "engine/input_error.h"
+#include "experiments/number_format.h"
 #include "experiments/report_writers.h"
 #include "experiments/trace_writer.h"
 
@@ -21,12 +22,6 @@ constexpr std::array<const char*, 10> kTrialColours = {
     "#8c564b", "#e377c2", "#7f7f7f", "#bcbd22", "#17becf"};
 
 bool names_object(const std::string& key) { return key == "object.card" || key == "object.mesh"; }
-
-std::string trial_list(const std::vector<std::uint64_t>& trials) {
-  std::string text;
-  for (const std::uint64_t t : trials) text += (text.empty() ? "" : ", ") + std::to_string(t);
-  return text;
-}
 
 /// Runs `work(i)` for i in [0, count) on up to `jobs` threads; rethrows the first exception
 /// (in index order) after every thread has finished.
@@ -147,7 +142,7 @@ TraceOverlayResult write_trace_overlay(const Experiment& experiment,
     files.push_back("../traces/" + r.csvs[i].filename().string());
     legends.push_back(trace_legend(r.rows[i], experiment.swept_keys()));
   }
-  const std::string title = experiment.name() + ": force traces of trials " + trial_list(trials);
+  const std::string title = experiment.name() + ": force traces of trials " + index_list_text(trials);
   r.script = plots / "traces.gp";
   write_file_atomically(r.script, "# griplab " + title + "\nset datafile separator ','\n" +
                                       render_lines("traces", overlay_plot(title, files, legends),

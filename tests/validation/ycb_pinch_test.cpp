@@ -337,9 +337,7 @@ GraspPlan plan_grasp(const TriangleMesh& mesh, const MeshCase& mc, const HandSpe
   std::vector<Eigen::Vector3d> points_com;
   for (const Eigen::Vector3d& v : mesh.vertices_m) points_com.push_back(v - com);
   const Eigen::Matrix3d R_tilt =
-      Eigen::Quaterniond::FromTwoVectors(resting_face(mesh.vertices_m, com, -Eigen::Vector3d::UnitZ()).normal,
-                                         -Eigen::Vector3d::UnitZ())
-          .toRotationMatrix();
+      levelling_rotation(resting_face(mesh.vertices_m, com, -Eigen::Vector3d::UnitZ()).normal);
   const double half_w = 0.5 * hand.pad_width_m;
   const double half_h = 0.5 * plan.pad_height_m;
 
