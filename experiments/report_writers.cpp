@@ -289,6 +289,7 @@ std::string parameter_text(const ParameterValue& value) {
 SweepSummary summarize(const ResultStore& store) {
   SweepSummary summary;
   summary.meta = store.meta();
+  std::erase(summary.meta.swept_keys, std::string(kPolicyNameKey));
   // Where each swept key sits in TrialRow::parameters.
   std::vector<std::size_t> swept_index;
   for (const std::string& key : summary.meta.swept_keys) {

@@ -72,6 +72,9 @@ enum class WallTime { include, omit };
 void write_trials_csv(const ResultStore& store, const std::filesystem::path& file,
                       WallTime wall = WallTime::include);
 
+/// The parameter key that chooses a trial's policy (TrialRow::policy holds its value).
+inline constexpr std::string_view kPolicyNameKey = "policy.name";
+
 /// The metrics summarized per group, in report order.
 inline constexpr std::array<std::string_view, 6> kMetricNames = {
     "peak_grip_N", "final_grip_N", "peak_contact_N", "slip_mm", "lift_mm", "sim_s"};
@@ -104,6 +107,8 @@ struct PolicyComparison {
 
 /// Everything the summary reports and plots show, from one pass over the store.
 struct SweepSummary {
+  /// The store's meta, except that swept_keys leaves out "policy.name": a group's `policy`
+  /// already names it, and with it in the key no two groups could ever be compared.
   StoreMeta meta;
   std::uint64_t trials_finished = 0;       ///< rows in the store
   std::uint64_t trials_without_group = 0;  ///< rows whose run() threw

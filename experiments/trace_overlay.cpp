@@ -101,7 +101,7 @@ std::string trace_legend(const TrialRow& row, const std::vector<std::string>& sw
   if (std::any_of(swept_keys.begin(), swept_keys.end(), names_object)) label += " " + row.object;
   label += " " + row.policy;
   for (const std::string& key : swept_keys) {
-    if (key == "policy.name" || names_object(key)) continue;
+    if (key == kPolicyNameKey || names_object(key)) continue;
     const auto value = std::find_if(row.parameters.begin(), row.parameters.end(),
                                     [&](const ParameterValue& p) { return p.key == key; });
     if (value == row.parameters.end()) continue;

@@ -285,6 +285,41 @@ TEST(SummaryJson, StructureAndNumbers) {
   EXPECT_NEAR(cmp["difference_ci95"][1].get<double>(), d.ci.hi, kExact);
 }
 
+// Experiment files choose the policy by sweeping "policy.name"; the group's policy already
+// names it, so it must not enter the key the comparisons match groups on.
+TEST(SummaryJson, ComparesGroupsThatSweepPolicyName) {
+  TempDir dir;
+  StoreMeta meta = test_meta();
+  meta.parameter_keys = {"policy.name", "policy.K_L"};
+  meta.swept_keys = {"policy.name", "policy.K_L"};
+  ResultStore store = ResultStore::create(dir.path() / ResultStore::kFileName, meta);
+  std::uint64_t trial = 0;
+  for (const char* policy : {"load_grip_filter", "proportional"}) {
+    for (int i = 0; i < 4; ++i) {
+      TrialRow row = make_row(trial, trial / 4, "ball", policy, 1.3,
+                              i < (policy[0] == 'l' ? 3 : 1) ? Outcome::held : Outcome::slipped);
+      row.parameters = {{"policy.name", true, 0.0, policy}, {"policy.K_L", false, 1.3, ""}};
+      store.insert(row);
+      ++trial;
+    }
+  }
+  store.commit();
+  const SweepSummary summary = summarize(store);
+  EXPECT_EQ(summary.meta.swept_keys, std::vector<std::string>{"policy.K_L"});
+  ASSERT_EQ(summary.groups.size(), 2u);
+  ASSERT_EQ(summary.comparisons.size(), 1u);
+  const PolicyComparison& c = summary.comparisons[0];
+  EXPECT_EQ(summary.groups[c.group_a].policy, "load_grip_filter");
+  EXPECT_EQ(summary.groups[c.group_b].policy, "proportional");
+  EXPECT_NEAR(c.difference.difference, 0.5, kExact);
+  const fs::path file = dir.path() / "summary.md";
+  write_summary_markdown(summary, make_run_context(11, ""), file);
+  const std::string text = read_file(file);
+  EXPECT_NE(text.find("| ball | 1.3 | load_grip_filter | proportional | 75.0 % | 25.0 % | +50.0 pp"),
+            std::string::npos) << text;
+  EXPECT_EQ(text.find("| policy.name |"), std::string::npos) << text;
+}
+
 TEST(SummaryJson, EmptyStoreStillWritesValidJson) {
   TempDir dir;
   const ResultStore store = ResultStore::create(dir.path() / ResultStore::kFileName, test_meta());
