@@ -15,14 +15,16 @@ option(GRIPLAB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSaniti
 include(cmake/GriplabWarnings.cmake)
 include(cmake/GriplabDependencies.cmake)
 
-# Version and git sha for the context block of every output.
-execute_process(COMMAND git rev-parse --short=12 HEAD
-                WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
-                OUTPUT_VARIABLE GRIPLAB_GIT_SHA OUTPUT_STRIP_TRAILING_WHITESPACE
-                ERROR_QUIET)
-if(NOT GRIPLAB_GIT_SHA)
-  set(GRIPLAB_GIT_SHA "unknown")
-endif()
+# The git sha for the context block of every output, refreshed at every build
+# (cmake/GriplabGitSha.cmake) into a generated header that experiments/run_context.cpp reads.
+set(GRIPLAB_GENERATED_DIR ${PROJECT_BINARY_DIR}/generated)
+add_custom_target(griplab_git_sha
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+          -DOUTPUT=${GRIPLAB_GENERATED_DIR}/griplab_git_sha.h
+          -P ${PROJECT_SOURCE_DIR}/cmake/GriplabGitSha.cmake
+  BYPRODUCTS ${GRIPLAB_GENERATED_DIR}/griplab_git_sha.h
+  COMMENT "Recording the git sha"
+  VERBATIM)
 
 add_subdirectory(engine)
 add_subdirectory(policies)

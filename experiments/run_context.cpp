@@ -2,6 +2,8 @@
 
 #include <unistd.h>
 
+#include "griplab_git_sha.h"  // generated at build time: GRIPLAB_GIT_SHA
+
 #include <algorithm>
 #include <array>
 #include <ctime>
@@ -10,9 +12,6 @@
 
 #ifndef GRIPLAB_VERSION
 #define GRIPLAB_VERSION "unknown"
-#endif
-#ifndef GRIPLAB_GIT_SHA
-#define GRIPLAB_GIT_SHA "unknown"
 #endif
 #ifndef GRIPLAB_BUILD_TYPE
 #define GRIPLAB_BUILD_TYPE "unknown"
