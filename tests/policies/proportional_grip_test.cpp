@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <random>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -83,6 +85,39 @@ TEST(ProportionalGripTest, DropsWithLoadDuringSlipWhileFilterDoesNot) {
     EXPECT_GT(f[k], f[k - 1]) << "k = " << k;
     EXPECT_EQ(p[k], p[slip]) << "k = " << k;
   }
+}
+
+// The bound behind the slip-prevention analysis (README, "Why Table II is not reproduced").
+// Eq. 3's impulse response g[0] = b, g[j] = b (1 + p) p^(j-1) (p = -a in (0, 1)) is positive and
+// sums to K_L, so for a load that is >= 0 and never falls, x[k] = sum_j g[j] F_L[k-j] <=
+// K_L F_L[k]: with the same K_L and floor the filter's desired grip is at most the
+// proportional's at every sample, and it can be above only after the load has fallen. Checked
+// on 200 random non-decreasing load sequences (steps of up to 0.2 N, flat stretches included),
+// then on one that falls.
+TEST(ProportionalGripTest, FilterIsNeverAboveItUntilTheLoadFalls) {
+  std::mt19937_64 rng(20170);
+  std::uniform_real_distribution<double> step_N(-0.1, 0.2);  // < 0 -> a flat sample
+  for (int sequence = 0; sequence < 200; ++sequence) {
+    std::vector<double> loads_N{0.0};
+    for (int k = 1; k < 300; ++k) loads_N.push_back(loads_N.back() + std::max(0.0, step_N(rng)));
+    ProportionalGrip proportional(ProportionalGripParams{});
+    LoadGripFilter filter(LoadGripFilterParams{});
+    const auto p = run(proportional, loads_N);
+    const auto f = run(filter, loads_N);
+    for (std::size_t k = 0; k < loads_N.size(); ++k) {
+      ASSERT_LE(f[k], p[k]) << "sequence " << sequence << ", k = " << k;
+    }
+  }
+  // A load that rises to 1 N, then falls to 0.6 N: the filter is above at once after the fall.
+  std::vector<double> loads_N;
+  for (int k = 0; k <= 50; ++k) loads_N.push_back(0.02 * k);
+  loads_N.resize(loads_N.size() + 5, 0.6);
+  ProportionalGrip proportional(ProportionalGripParams{});
+  LoadGripFilter filter(LoadGripFilterParams{});
+  const auto p = run(proportional, loads_N);
+  const auto f = run(filter, loads_N);
+  EXPECT_LE(f[50], p[50]);
+  EXPECT_GT(f[51], p[51]);
 }
 
 TEST(ProportionalGripTest, ResetIsBitIdentical) {
