@@ -3,6 +3,7 @@
 #include "experiments/number_format.h"
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <cmath>
 #include <map>
@@ -54,6 +55,16 @@ std::string header(const SweepSummary& summary, const RunContext& context) {
          context_comment(context, "# ", /*with_experiment=*/false);
 }
 
+/// Line colour, dash and point of series `s`: gnuplot's 8 default colours, then the next
+/// dash type and point shape each time the colours wrap, so every series of a crowded figure
+/// (a map over several swept keys) stays distinguishable.
+std::string series_style(std::size_t s) {
+  static constexpr std::array<int, 5> kPointTypes = {7, 5, 9, 13, 11};  // disc, square, triangles, diamond
+  const std::size_t round = s / 8;
+  return "linecolor " + std::to_string(s % 8 + 1) + " dashtype " + std::to_string(round % 5 + 1) +
+         " pointtype " + std::to_string(kPointTypes[round % kPointTypes.size()]);
+}
+
 /// success_vs_KEY for swept parameter `k`, or nothing if it is not numeric with >= 2 values.
 std::optional<Figure> success_figure(const SweepSummary& summary, const RunContext& context,
                                      std::size_t k) {
@@ -94,7 +105,7 @@ std::optional<Figure> success_figure(const SweepSummary& summary, const RunConte
                      std::to_string(g->trials) + " " + std::to_string(g->held) + "\n";
     }
     plot += std::string(s == 0 ? " " : ", \\\n     ") + gnuplot_string(figure.name + ".dat") + " index " +
-            std::to_string(s) + " using 1:2:3:4 with yerrorlines pointtype 7 title " +
+            std::to_string(s) + " using 1:2:3:4 with yerrorlines " + series_style(s) + " title " +
             gnuplot_string(order[s]);
   }
   plot += "\n";

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <set>
 #include <sstream>
 
 namespace griplab::experiments {
@@ -90,6 +91,49 @@ TEST(Plots, SuccessDataHasOneSortedSeriesPerLine) {
   const std::string script = read_file(plots / "success_vs_policy.K_L.gp");
   EXPECT_NE(script.find("index 3 using 1:2:3:4 with yerrorlines"), std::string::npos);
   EXPECT_NE(script.find("\"egg \\\"boiled\\\" / open_loop / object.mesh=m.obj\""), std::string::npos);
+}
+
+// A map over several swept keys has more series than gnuplot's 8 default colours: each
+// series still gets its own colour, dash and point combination.
+TEST(Plots, EverySeriesOfACrowdedFigureHasItsOwnStyle) {
+  TempDir dir;
+  StoreMeta meta;
+  meta.experiment = "crowded";
+  meta.parameter_keys = {"policy.K_L", "object.mu"};
+  meta.swept_keys = {"policy.K_L", "object.mu"};
+  ResultStore store = ResultStore::create(dir.path() / ResultStore::kFileName, meta);
+  constexpr int kSeries = 20;
+  std::uint64_t trial = 0;
+  for (int series = 0; series < kSeries; ++series) {
+    for (const double k_l : {0.5, 1.0}) {
+      TrialRow row;
+      row.trial = trial;
+      row.group = trial++;
+      row.object = "tomato";
+      row.policy = "lgc";
+      row.parameters = {{"policy.K_L", false, k_l, ""}, {"object.mu", false, 0.1 * series, ""}};
+      row.outcome = engine::Outcome::held;
+      store.insert(row);
+    }
+  }
+  store.commit();
+  const fs::path plots = dir.path() / "plots";
+  write_plots(summarize(store), make_run_context(3, ""), plots, PlotOptions{"/nonexistent/gnuplot"});
+  const std::string script = read_file(plots / "success_vs_policy.K_L.gp");
+  std::set<std::string> styles;
+  int found = 0;
+  for (std::size_t at = script.find("with yerrorlines "); at != std::string::npos;
+       at = script.find("with yerrorlines ", at + 1)) {
+    const std::size_t begin = at + std::string("with yerrorlines ").size();
+    styles.insert(script.substr(begin, script.find(" title ", begin) - begin));
+    ++found;
+  }
+  EXPECT_EQ(found, 2 * kSeries);  // the script plots once for the SVG, once for the PNG
+  EXPECT_EQ(styles.size(), static_cast<std::size_t>(kSeries));
+  EXPECT_NE(script.find("index 0 using 1:2:3:4 with yerrorlines linecolor 1 dashtype 1 pointtype 7"),
+            std::string::npos) << script;
+  EXPECT_NE(script.find("index 8 using 1:2:3:4 with yerrorlines linecolor 1 dashtype 2 pointtype 5"),
+            std::string::npos) << script;
 }
 
 TEST(Plots, WithoutGnuplotWritesScriptsAndSaysSoOnce) {
