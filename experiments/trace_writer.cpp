@@ -91,7 +91,7 @@ TraceResult write_trace(const Experiment& experiment, std::uint64_t trial,
                              render_lines("trace", plot, 1000, 600);
   write_file_atomically(dir / "trace.gp", script);
   const std::filesystem::path gnuplot = find_gnuplot();
-  if (!can_run_gnuplot(gnuplot)) {
+  if (gnuplot.empty()) {  // find_gnuplot returns a runnable gnuplot or nothing
     r.note = "gnuplot not found: wrote trace.gp only";
     return r;
   }

@@ -143,7 +143,7 @@ TEST(TraceOverlay, TracedTrialsAreTheSweepsTrialsAndLeaveItsOutputsAlone) {
   }
   EXPECT_EQ(r.script, run.out_dir / "plots" / "traces.gp");
   EXPECT_NE(script.find("\"../traces/trial-1.csv\""), std::string::npos);  // read beside plots/
-  if (!can_run_gnuplot(find_gnuplot())) GTEST_SKIP() << "gnuplot is not installed";
+  if (find_gnuplot().empty()) GTEST_SKIP() << "gnuplot is not installed";
   EXPECT_EQ(r.note, "");
   EXPECT_EQ(r.figure, run.out_dir / "plots" / "traces.svg");
   EXPECT_NE(read_file(run.out_dir / "plots" / "traces.svg").find("<svg"), std::string::npos);
