@@ -4,8 +4,8 @@
 namespace griplab::engine {
 
 enum class FrictionModel {
-  box,   ///< |f_1|, |f_2| <= mu f_n each: Bullet's own per-direction clamp (default)
-  cone,  ///< |f_t| <= mu f_n: the Coulomb cone (engine/cone_friction_solver.h)
+  box,   ///< |f_1|, |f_2| <= mu f_n each: Bullet's own per-direction clamp
+  cone,  ///< |f_t| <= mu f_n: the Coulomb cone, pads as patches (contact_solver.h; default)
 };
 
 }  // namespace griplab::engine

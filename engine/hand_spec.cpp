@@ -15,9 +15,8 @@ std::vector<std::string> HandSpec::validate() const {
   c.positive("pad_thickness_m", pad_thickness_m);
   c.require(taxels_y >= 1 && taxels_y <= 32, "taxels_y", taxels_y, "must be in [1, 32]");
   c.require(taxels_z >= 1 && taxels_z <= 32, "taxels_z", taxels_z, "must be in [1, 32]");
-  c.positive("pad_mu", pad_mu);
-  c.require(pad_spinning_friction_m >= 0.0 && pad_spinning_friction_m <= 0.05,
-            "pad_spinning_friction_m", pad_spinning_friction_m, "must be in [0, 0.05]");
+  c.require(pad_modulus_Pa == 0.0 || (pad_modulus_Pa >= 1e4 && pad_modulus_Pa <= 1e11),
+            "pad_modulus_Pa", pad_modulus_Pa, "must be 0 (rigid pad) or in [1e4, 1e11]");
   c.non_negative("pad_stiffness_N_per_m", pad_stiffness_N_per_m);
   c.non_negative("pad_damping_N_s_per_m", pad_damping_N_s_per_m);
   c.non_negative("pad_shear_stiffness_N_per_m", pad_shear_stiffness_N_per_m);

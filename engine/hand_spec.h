@@ -5,8 +5,8 @@
 // right pad (the closing axis of the left finger), z up when the hand is level. The palm sits
 // `finger_length_m` above the pads; the fingers slide along x on prismatic joints.
 //
-// Each pad is a grid of `taxels_x` x `taxels_y` box taxels, so a pad gets one contact manifold
-// (up to 4 points) per touching taxel instead of one in all (SPEC §3.5).
+// Each pad is one convex box; its `taxels_y` x `taxels_z` taxel grid is a sensor model over the
+// pad's contact points (pinch_scene.h), not a set of bodies.
 
 #include <string>
 #include <vector>
@@ -23,14 +23,11 @@ struct HandSpec {
   double pad_thickness_m = 0.004;
   int taxels_y = 3;                    ///< taxel columns across the pad width
   int taxels_z = 3;                    ///< taxel rows across the pad height
-  double pad_mu = 1.0;                 ///< kept at 1 so the pair coefficient is the object's mu
-  /// Soft-finger twisting friction: the lever arm of the friction torque about the contact
-  /// normal, i.e. the largest torque a pad transmits about its normal is mu N x this length.
-  /// For a contact patch of radius a under uniform pressure that arm is 2/3 a; the default is
-  /// a 3 mm patch radius (a fingertip pressed with a few N). 0 = point contact (no torsion;
-  /// the object may twist freely about the pinch axis when only one point per pad touches).
-  /// The pad-object pair coefficient comes out as exactly mu x this length (pinch_scene.cpp).
-  double pad_spinning_friction_m = 0.002;
+  /// Young's modulus of the pads' elastomer [Pa]: a curved object pressed into the pad makes
+  /// a Hertzian patch whose twisting friction grows with N^(1/3) (contact_patch.h; the
+  /// elastomer is taken as incompressible, E* = 4/3 E). 0 = a rigid pad: only the geometric
+  /// patch of the contact points twists. The default is a soft silicone skin.
+  double pad_modulus_Pa = 1e6;
   /// Contact stiffness of the pads; 0 = rigid contacts. With a value, Bullet's soft-contact
   /// ERP/CFM model gives the pad this normal stiffness.
   double pad_stiffness_N_per_m = 0.0;

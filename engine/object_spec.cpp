@@ -12,6 +12,8 @@ std::vector<std::string> ObjectSpec::validate() const {
   c.require(restitution >= 0.0 && restitution <= 1.0, "restitution", restitution,
             "must be in [0, 1]");
   c.positive("slip_tolerance_m", slip_tolerance_m);
+  c.require(contact_radius_m == 0.0 || (contact_radius_m >= 1e-4 && contact_radius_m <= 10.0),
+            "contact_radius_m", contact_radius_m, "must be 0 (derived) or in [1e-4, 10] m");
   c.require(rolling_friction_m >= 0.0 && rolling_friction_m <= 0.01, "rolling_friction_m",
             rolling_friction_m, "must be in [0, 0.01]");
   c.require(mu_kinetic < 0.0 || (mu_kinetic > 0.0 && mu_kinetic <= mu), "mu_kinetic", mu_kinetic,

@@ -61,10 +61,13 @@ struct ObjectSpec {
   /// largest rolling torque of a contact is N x this length (a soft object's or table's
   /// indentation lever arm). Keeps scans of round objects (fruit, balls), whose simplified
   /// hulls rest on a small facet or an edge, from rocking or creeping away; the default 0.1 mm
-  /// is far below any object's size. It must be > 0 at the pads: Bullet 3.24 only creates the
-  /// pads' twisting-friction constraint (hand.pad_spinning_friction_m) for contacts whose
-  /// rolling coefficient is positive. Both pair coefficients come out as exactly this length.
+  /// is far below any object's size. It must be > 0 while the pads are elastic
+  /// (hand.pad_modulus_Pa > 0): Bullet 3.24 creates a contact's twisting-friction row only
+  /// when its rolling coefficient is positive. Set exactly on both pairs (contact_solver.h).
   double rolling_friction_m = 1e-4;
+  /// Radius of curvature of the object where the pads touch it, for the Hertzian twist arm
+  /// (contact_patch.h) [m]; 0 = half the object's width along the closing axis.
+  double contact_radius_m = 0.0;
 
   DamageKind damage = DamageKind::none;
   double damage_threshold_N = 0.0;

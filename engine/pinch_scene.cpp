@@ -1,7 +1,8 @@
 #include "engine/pinch_scene.h"
 
 #include "engine/bullet_object_shape.h"
-#include "engine/cone_friction_solver.h"
+#include "engine/contact_dispatcher.h"
+#include "engine/contact_solver.h"
 #include "engine/input_error.h"
 #include "engine/resting_face.h"
 
@@ -69,9 +70,9 @@ struct PinchScene::Impl {
 
   // Bullet world. Declaration order is destruction order reversed: bodies go first.
   std::unique_ptr<btDefaultCollisionConfiguration> collision_config;
-  std::unique_ptr<btCollisionDispatcher> dispatcher;
+  std::unique_ptr<ContactDispatcher> dispatcher;
   std::unique_ptr<btDbvtBroadphase> broadphase;
-  std::unique_ptr<ConeFrictionSolver> solver;
+  std::unique_ptr<ContactSolver> solver;
   std::unique_ptr<btDiscreteDynamicsWorld> world;
 
   std::vector<std::unique_ptr<btCollisionShape>> shapes;
@@ -96,13 +97,21 @@ struct PinchScene::Impl {
   Eigen::Isometry3d initial_T_W_H = Eigen::Isometry3d::Identity();
   Eigen::Isometry3d target_T_W_H = Eigen::Isometry3d::Identity();
   FingerCommand finger_command;
+  Eigen::Vector3d pending_torque_W = Eigen::Vector3d::Zero();  ///< apply_object_torque
   double object_base_mass_kg = 0.0;
+  double object_contact_radius_m = 0.0;  ///< for the pads' Hertzian twist arm
   Eigen::Vector3d object_base_inertia = Eigen::Vector3d::Ones();
 
   explicit Impl(const SceneSpec& s) : spec(s) {
     std::vector<std::string> problems = spec.world.validate();
     for (auto& p : spec.object.validate()) problems.push_back(p);
     for (auto& p : spec.hand.validate()) problems.push_back(p);
+    if (spec.hand.pad_modulus_Pa > 0.0 && spec.object.rolling_friction_m == 0.0) {
+      // Bullet 3.24 creates a contact's twisting row only where its rolling coefficient is > 0.
+      problems.push_back(
+          "object.rolling_friction_m = 0 with hand.pad_modulus_Pa > 0: the pads' twisting "
+          "friction needs a rolling coefficient > 0 (or set hand.pad_modulus_Pa = 0)");
+    }
     if (!problems.empty()) throw InputError(join_problems(problems));
     build_world();
     build_table();
@@ -125,9 +134,11 @@ struct PinchScene::Impl {
 
   void build_world() {
     collision_config = std::make_unique<btDefaultCollisionConfiguration>();
-    dispatcher = std::make_unique<btCollisionDispatcher>(collision_config.get());
+    dispatcher = std::make_unique<ContactDispatcher>(collision_config.get(),
+                                                     spec.world.contact_breaking_threshold_m);
     broadphase = std::make_unique<btDbvtBroadphase>();
-    solver = std::make_unique<ConeFrictionSolver>(spec.world.friction_model);
+    solver = std::make_unique<ContactSolver>(spec.world.friction_model,
+                                             spec.world.sliding_speed_m_s);
     world = std::make_unique<btDiscreteDynamicsWorld>(dispatcher.get(), broadphase.get(),
                                                       solver.get(), collision_config.get());
     world->setGravity(btVector3(0, 0, spec.world.gravity_z_m_s2));
@@ -137,8 +148,12 @@ struct PinchScene::Impl {
     info.m_solverMode |= SOLVER_USE_2_FRICTION_DIRECTIONS | SOLVER_USE_WARMSTARTING;
     // Friction directions from the contact normal alone (btPlaneSpace1), not from the noisy
     // relative velocity: for a pad whose normal is the hand's x axis they are the hand's y and
-    // z axes, so the box limit is exact for loads along gravity (README, "Friction").
+    // z axes, so the box limit is exact for loads along gravity (README, "Contacts").
     info.m_solverMode |= SOLVER_DISABLE_VELOCITY_DEPENDENT_FRICTION_DIRECTION;
+    // Rows in a shuffled order (the solver's own seeded generator: deterministic per trial).
+    // In a fixed order the sweep's bias, carried from step to step by warm starting, winds up
+    // a sideways couple between the two pads of a held object (README, "Contacts").
+    info.m_solverMode |= SOLVER_RANDMIZE_ORDER;
     info.m_splitImpulse = spec.world.split_impulse ? 1 : 0;
     // Bullet only splits contacts deeper than this threshold (default -4 cm); at 0 every
     // penetrating contact is corrected by the split pass and not by the measured impulse.
@@ -154,10 +169,10 @@ struct PinchScene::Impl {
     T.setOrigin(btVector3(0, 0, -0.025));
     table = add_body(0.0, shapes.back().get(), T, btVector3(0, 0, 0), kGroupTable,
                      kGroupObject | kGroupFinger);
-    // Pair friction is the product of the two bodies' coefficients (SPEC §3.3): the table
-    // carries mu_table / mu so that object-table friction is exactly the card's mu_table.
-    table->setFriction(spec.object.mu_table / spec.object.mu);
     table->setRestitution(1.0);
+    // Friction is set per pair in the contact solver (build_object, build_finger; SPEC §3.3);
+    // Bullet's per-body coefficients are not used.
+    table->setFriction(0.0);
   }
 
   void build_object() {
@@ -195,24 +210,15 @@ struct PinchScene::Impl {
     object_base_inertia = object_shape.principal_inertia_kgm2;
     object = add_body(o.mass_kg, object_shape.compound.get(), to_bt(T_W_B),
                       to_bt(object_base_inertia), kGroupObject, kGroupTable | kGroupFinger);
-    object->setFriction(o.mu);
+    object->setFriction(0.0);
     object->setRestitution(o.restitution);
-    // Rolling and twisting friction. Bullet 3.24 combines them per pair as
-    //   rolling  = rolling_A  * friction_B + rolling_B  * friction_A
-    //   spinning = spinning_A * friction_B + spinning_B * friction_A
-    // (btManifoldResult::calculateCombinedRollingFriction / ...SpinningFriction, clamped to
-    // +-10), and limits the torque of each contact point to coefficient x its normal force
-    // (btSequentialImpulseConstraintSolver; it also caps the impulse at the coefficient, i.e.
-    // at N dt > 1 N s, far above any contact here). The object itself carries none; the table
-    // and the pads carry rolling_friction_m / mu, so with the object's friction mu both pairs
-    // get exactly rolling = rolling_friction_m (object-table: 0 * mu_table/mu + (r/mu) * mu;
-    // pad-object: (r/mu) * mu + 0 * pad_mu). The pads' spinning friction (build_finger) gives
-    // the pad-object pair spinning = pad_spinning_friction_m * mu exactly. The spinning row is
-    // only created where the pair's rolling coefficient is > 0 (convertContact).
-    table->setRollingFriction(o.rolling_friction_m / o.mu);
-    if (o.mu_kinetic > 0.0 && o.mu_kinetic < o.mu) {
-      solver->set_kinetic_friction(object, o.mu_kinetic / o.mu, spec.world.sliding_speed_m_s);
-    }
+    // Kinetic friction while sliding; its ratio to mu also scales the table's coefficient.
+    const double kinetic_ratio = o.mu_kinetic > 0.0 ? o.mu_kinetic / o.mu : 1.0;
+    ContactPairMaterial on_table;
+    on_table.mu = o.mu_table;
+    on_table.mu_kinetic = o.mu_table * kinetic_ratio;
+    on_table.rolling_m = o.rolling_friction_m;
+    solver->set_pair(object, table, on_table);
 
     geometry.grasp_height_m = spec.grasp_height_m >= 0.0 ? spec.grasp_height_m
                               : o.grasp_at == GraspHeight::widest
@@ -222,6 +228,7 @@ struct PinchScene::Impl {
     geometry.grasp_height_m =
         std::max(geometry.grasp_height_m, 0.5 * spec.hand.pad_height_m + 0.002);
     const double width_x = hi.x() - lo.x();
+    object_contact_radius_m = o.contact_radius_m > 0.0 ? o.contact_radius_m : 0.5 * width_x;
     geometry.initial_opening_m =
         std::min(width_x + 2.0 * spec.hand_clearance_m, spec.hand.max_opening_m);
     if (width_x >= spec.hand.max_opening_m) {
@@ -299,23 +306,16 @@ struct PinchScene::Impl {
 
   void build_finger(int pad, const Eigen::Isometry3d& T_W_palm) {
     const HandSpec& h = spec.hand;
-    auto pad_shape = std::make_unique<btCompoundShape>(/*enableDynamicAabbTree=*/false);
-    // Finger frame F: pad frame orientation, origin at the pad box centre.
-    const double dy = h.pad_width_m / h.taxels_y;
-    const double dz = h.pad_height_m / h.taxels_z;
-    for (int r = 0; r < h.taxels_z; ++r) {
-      for (int c = 0; c < h.taxels_y; ++c) {
-        shapes.push_back(std::make_unique<btBoxShape>(
-            btVector3(0.5 * dy, 0.5 * dz, 0.5 * h.pad_thickness_m)));
-        shapes.back()->setMargin(spec.world.contact_margin_m);
-        btTransform T = btTransform::getIdentity();
-        T.setOrigin(btVector3(-0.5 * h.pad_width_m + (c + 0.5) * dy,
-                              -0.5 * h.pad_height_m + (r + 0.5) * dz, 0.0));
-        pad_shape->addChildShape(T, shapes.back().get());
-      }
-    }
-    btCompoundShape* compound = pad_shape.get();
-    shapes.push_back(std::move(pad_shape));
+    // Finger frame F: pad frame orientation, origin at the pad box centre. One convex box per
+    // pad: the taxel grid is a sensor model over its contact points (pad_contacts).
+    shapes.push_back(std::make_unique<btBoxShape>(
+        btVector3(0.5 * h.pad_width_m, 0.5 * h.pad_height_m, 0.5 * h.pad_thickness_m)));
+    auto* pad_box = static_cast<btBoxShape*>(shapes.back().get());
+    pad_box->setMargin(spec.world.contact_margin_m);
+    // Face features, so a flat face on the pad gets a clipped contact polygon (up to four
+    // points) instead of one point per step.
+    pad_box->initializePolyhedralFeatures();
+    btCollisionShape* pad_shape = pad_box;
     T_F_P[pad] = Eigen::Isometry3d::Identity();
     T_F_P[pad].translation() = Eigen::Vector3d(0, 0, 0.5 * h.pad_thickness_m);
 
@@ -329,14 +329,19 @@ struct PinchScene::Impl {
     const bool compliant = h.pad_shear_stiffness_N_per_m > 0.0;
     const double pad_mass = compliant ? h.pad_mass_kg : h.finger_mass_kg;
     btVector3 inertia;
-    compound->calculateLocalInertia(pad_mass, inertia);
-    btRigidBody* pad_body = add_body(pad_mass, compound, to_bt(T_W_F), inertia, kGroupFinger,
+    pad_shape->calculateLocalInertia(pad_mass, inertia);
+    btRigidBody* pad_body = add_body(pad_mass, pad_shape, to_bt(T_W_F), inertia, kGroupFinger,
                                      kGroupObject | kGroupTable);
-    pad_body->setFriction(h.pad_mu);
-    // Soft-finger contact (see build_object for Bullet's combine rule): the pad-object pair
-    // gets spinning = pad_spinning_friction_m * mu and rolling = object.rolling_friction_m.
-    pad_body->setSpinningFriction(h.pad_spinning_friction_m);
-    pad_body->setRollingFriction(spec.object.rolling_friction_m / spec.object.mu);
+    pad_body->setFriction(0.0);
+    ContactPairMaterial on_pad;
+    on_pad.mu = spec.object.mu;
+    on_pad.mu_kinetic = spec.object.mu_kinetic > 0.0 ? spec.object.mu_kinetic : spec.object.mu;
+    on_pad.rolling_m = spec.object.rolling_friction_m;
+    on_pad.patch = true;
+    on_pad.curvature_radius_m = object_contact_radius_m;
+    // An incompressible elastomer (Poisson ratio 1/2) on a rigid object: E* = E / (1 - 1/4).
+    on_pad.modulus_eff_Pa = 4.0 / 3.0 * h.pad_modulus_Pa;
+    solver->set_pair(pad_body, object, on_pad);
     pad_body->setRestitution(0.0);
     if (h.pad_stiffness_N_per_m > 0.0) {
       pad_body->setContactStiffnessAndDamping(h.pad_stiffness_N_per_m, h.pad_damping_N_s_per_m);
@@ -453,11 +458,25 @@ struct PinchScene::Impl {
     // The arm reaches the target at the end of this step; Bullet derives its velocity.
     arm->getMotionState()->setWorldTransform(to_bt(target_T_W_H * T_H_S));
     apply_finger_command();
+    apply_pending_torque();
     const auto start = std::chrono::steady_clock::now();
     world->stepSimulation(spec.world.time_step_s, 0, spec.world.time_step_s);
     bullet_wall_s +=
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     time_s += spec.world.time_step_s;
+  }
+
+  /// A torque on the object for this step, as the angular impulse it gives: Bullet 3.24's
+  /// contact and friction rows read a body's angular velocity without its external torque
+  /// impulse (btSequentialImpulseConstraintSolver::setupFrictionConstraint adds the force
+  /// impulse only), so a torque applied with applyTorque is invisible to friction, which
+  /// then never stops the spin it causes.
+  void apply_pending_torque() {
+    if (pending_torque_W.isZero()) return;
+    const btVector3 dw = object->getInvInertiaTensorWorld() * to_bt(pending_torque_W) *
+                         btScalar(spec.world.time_step_s);
+    object->setAngularVelocity(object->getAngularVelocity() + dw);
+    pending_torque_W.setZero();
   }
 
   /// Calls `visit(point, sign)` for every contact point between `a` and `b` from the last
@@ -586,6 +605,10 @@ void PinchScene::set_object_mass(double mass_kg) {
 
 void PinchScene::apply_object_force(const Eigen::Vector3d& f_W) {
   impl_->object->applyCentralForce(to_bt(f_W));
+}
+
+void PinchScene::apply_object_torque(const Eigen::Vector3d& tau_W) {
+  impl_->pending_torque_W += tau_W;
 }
 
 void PinchScene::step() { impl_->step(); }

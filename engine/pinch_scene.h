@@ -81,6 +81,9 @@ class PinchScene final {
   /// A force on the object's centre of mass during the next step only (a perturbation or a
   /// pull), world frame [N].
   void apply_object_force(const Eigen::Vector3d& f_W);
+  /// A torque on the object during the next step only, world frame [N m]; applied as its
+  /// angular impulse at the start of the step (pinch_scene.cpp says why).
+  void apply_object_torque(const Eigen::Vector3d& tau_W);
   /// Advances one fixed step.
   void step();
 

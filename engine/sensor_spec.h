@@ -1,6 +1,12 @@
 #pragma once
 // The measurement model of one sensor channel (SPEC §3): sample rate, range, resolution and
-// Gaussian noise. A reading is ideal value -> + noise -> clamp to range -> quantize.
+// Gaussian noise. A reading is ideal value -> + noise -> range -> quantize.
+//
+// The range of a signed channel (wrist force and torque, pad shear) is read two ways:
+//   range_min < 0:  the channel's span, values clamped to [range_min, range_max];
+//   range_min >= 0: magnitudes, as a load cell's data sheet gives them: |value| below
+//                   range_min reads 0, above range_max saturates, the sign is kept.
+// The pad's normal force is unsigned: below range_min reads 0, above range_max saturates.
 
 #include <string>
 #include <vector>

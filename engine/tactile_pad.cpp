@@ -26,11 +26,19 @@ double apply_channel_model(double ideal, double lo, double hi, const SensorSpec&
   return v;
 }
 
+double apply_signed_channel_model(double ideal, const SensorSpec& spec, Rng& rng) {
+  if (spec.range_min < 0.0) return apply_channel_model(ideal, spec.range_min, spec.range_max, spec, rng);
+  double v = apply_channel_model(ideal, -spec.range_max, spec.range_max, spec, rng);
+  if (std::abs(v) < spec.range_min) v = 0.0;
+  return v;
+}
+
 PadTotals measure_pad(const PadTotals& ideal, const SensorSpec& spec, Rng& rng) {
   PadTotals r = ideal;
   r.normal_N = apply_channel_model(ideal.normal_N, -spec.range_max, spec.range_max, spec, rng);
   if (r.normal_N < spec.range_min) r.normal_N = 0.0;  // below the pad's floor: no reading
   for (int i = 0; i < 2; ++i) {
+    // The shear channels saturate at the normal channel's range_max; they have no dead band.
     r.shear_P[i] = apply_channel_model(ideal.shear_P[i], -spec.range_max, spec.range_max, spec, rng);
   }
   return r;

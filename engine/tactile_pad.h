@@ -34,4 +34,7 @@ struct PadTotals {
 [[nodiscard]] double apply_channel_model(double ideal, double lo, double hi,
                                          const SensorSpec& spec, Rng& rng);
 
+/// Noise, then the signed range of `spec` (sensor_spec.h), then quantization.
+[[nodiscard]] double apply_signed_channel_model(double ideal, const SensorSpec& spec, Rng& rng);
+
 }  // namespace griplab::engine

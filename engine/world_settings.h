@@ -18,11 +18,12 @@ struct WorldSettings {
   bool split_impulse = true;
   double split_impulse_erp = 0.1;     ///< position-correction factor of the split pass
   double contact_margin_m = 0.0005;   ///< collision margin of every convex shape
-  /// Distance under which a pair keeps a contact point (Bullet's contact breaking threshold).
+  /// Distance under which a pair keeps a contact point (each manifold's contact breaking
+  /// threshold, contact_dispatcher.h) [m].
   double contact_breaking_threshold_m = 0.002;
-  /// Bullet's per-direction box (default) or griplab's Coulomb-cone projection (SPEC §3.2;
-  /// README, "Friction", for what each gets right and wrong).
-  FrictionModel friction_model = FrictionModel::box;
+  /// The Coulomb cone with pad patches (default) or Bullet's per-direction box (SPEC §3.2;
+  /// contact_solver.h; README, "Contacts", for what each gets right and wrong).
+  FrictionModel friction_model = FrictionModel::cone;
   /// A contact sliding faster than this uses the object's kinetic coefficient [m/s].
   double sliding_speed_m_s = 1e-3;
   double linear_sleep_threshold_m_s = 0.0;   ///< 0 disables deactivation: trials never sleep

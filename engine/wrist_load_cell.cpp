@@ -8,10 +8,8 @@ WristReading measure_wrist(const Wrench& ideal, const Wrench& tare, const Sensor
                            const SensorSpec& torque_spec, Rng& rng) {
   WristReading r;
   for (int i = 0; i < 3; ++i) {
-    r.wrench.f_S[i] = apply_channel_model(ideal.f_S[i] - tare.f_S[i], force_spec.range_min,
-                                          force_spec.range_max, force_spec, rng);
-    r.wrench.tau_S[i] = apply_channel_model(ideal.tau_S[i] - tare.tau_S[i], torque_spec.range_min,
-                                            torque_spec.range_max, torque_spec, rng);
+    r.wrench.f_S[i] = apply_signed_channel_model(ideal.f_S[i] - tare.f_S[i], force_spec, rng);
+    r.wrench.tau_S[i] = apply_signed_channel_model(ideal.tau_S[i] - tare.tau_S[i], torque_spec, rng);
   }
   return r;
 }

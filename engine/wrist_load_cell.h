@@ -24,8 +24,8 @@ struct WristReading {
   [[nodiscard]] double load_N() const { return -wrench.f_S.z(); }
 };
 
-/// Tared reading: (ideal - tare), then noise, range and resolution of `spec` per component.
-/// One spec applies to all six channels; torque channels use `torque_spec`.
+/// Tared reading: (ideal - tare), then noise, the signed range (sensor_spec.h) and resolution
+/// per component: `force_spec` for the three force channels, `torque_spec` for the torques.
 [[nodiscard]] WristReading measure_wrist(const Wrench& ideal, const Wrench& tare,
                                          const SensorSpec& force_spec,
                                          const SensorSpec& torque_spec, Rng& rng);

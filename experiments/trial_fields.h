@@ -63,7 +63,7 @@ void visit_trial_fields(V& v, TrialSettings& t) {
   v("hand.pad_thickness_m", h.pad_thickness_m);
   v("hand.taxels_y", h.taxels_y);
   v("hand.taxels_z", h.taxels_z);
-  v("hand.pad_spinning_friction_m", h.pad_spinning_friction_m);
+  v("hand.pad_modulus_Pa", h.pad_modulus_Pa);
   v("hand.pad_stiffness_N_per_m", h.pad_stiffness_N_per_m);
   v("hand.pad_damping_N_s_per_m", h.pad_damping_N_s_per_m);
   v("hand.pad_shear_stiffness_N_per_m", h.pad_shear_stiffness_N_per_m);
@@ -93,6 +93,7 @@ void visit_trial_fields(V& v, TrialSettings& t) {
   v("object.mu_kinetic", o.mu_kinetic);
   v("object.restitution", o.restitution);
   v("object.rolling_friction_m", o.rolling_friction_m);
+  v("object.contact_radius_m", o.contact_radius_m);
   v.choice("object.damage", o.damage,
            {std::pair{"none", DamageKind::none}, std::pair{"normal_force", DamageKind::normal_force}});
   v("object.damage_threshold_N", o.damage_threshold_N);

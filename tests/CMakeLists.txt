@@ -58,7 +58,9 @@ if(benchmark_FOUND AND NOT GRIPLAB_UNIT_TESTS_ONLY)
   foreach(source ${bench_sources})
     get_filename_component(name ${source} NAME_WE)
     add_executable(${name} ${source})
-    target_link_libraries(${name} PRIVATE griplab_experiments benchmark::benchmark)
+    # Bullet directly too: pinch_step_bench times a bare-Bullet pinch beside griplab's.
+    target_link_libraries(${name} PRIVATE griplab_experiments benchmark::benchmark
+                                          PkgConfig::BULLET64)
     target_compile_definitions(${name} PRIVATE GRIPLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
     target_compile_definitions(${name} PRIVATE BT_USE_DOUBLE_PRECISION)
     griplab_warnings(${name})

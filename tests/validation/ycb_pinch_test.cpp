@@ -297,25 +297,50 @@ double engine_width_x(const TriangleMesh& mesh, double yaw) {
 /// How squarely two flat pads, centred on the centre of mass, meet the object yawed by `yaw`
 /// (after the tilt onto its resting face, as PinchScene places it): for each pad, the vertex
 /// farthest along its closing direction within its footprint (half_w across y, half_h across
-/// z) is where it touches first; the smaller of the two such vertices' distances inside the
-/// footprint's edges [m]. Near 0, a pad touches with its edge, off the pinch axis: the
-/// contact forces then twist the object about the pinch axis.
+/// z) is where it touches first, unless `flat_faced` and the vertices within kTouchBand_m of
+/// it span a face (at least kFaceSpan_m across both pad axes): the scanned faces of boxes
+/// are bumpy at that scale, so a pad meets the whole face and the contact polygon is centred
+/// on the face's centre, not on its highest bump. The smaller
+/// of the two touch points' distances inside the footprint's edges [m]. Near 0, a pad touches
+/// with its edge, off the pinch axis: the contact forces then twist the object about the pinch
+/// axis.
 double contact_inset(const std::vector<Eigen::Vector3d>& points_com, const Eigen::Matrix3d& R_tilt,
-                     double yaw, double half_w, double half_h) {
+                     double yaw, double half_w, double half_h, bool flat_faced) {
+  constexpr double kTouchBand_m = 5e-4;
+  constexpr double kFaceSpan_m = 6e-3;
   const Eigen::Matrix3d R = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).matrix() * R_tilt;
+  const auto inset_of = [&](const Eigen::Vector3d& p) {
+    return std::min(half_w - std::abs(p.y()), half_h - std::abs(p.z()));
+  };
   double inset = 1e9;
   for (const double side : {-1.0, 1.0}) {
     double reach = -1e9;
-    double best = -1e9;
+    Eigen::Vector3d first = Eigen::Vector3d::Zero();
     for (const Eigen::Vector3d& p0 : points_com) {
       const Eigen::Vector3d p = R * p0;
       if (std::abs(p.y()) > half_w || std::abs(p.z()) > half_h) continue;
       if (side * p.x() > reach) {
         reach = side * p.x();
-        best = std::min(half_w - std::abs(p.y()), half_h - std::abs(p.z()));
+        first = p;
       }
     }
-    inset = std::min(inset, best);
+    if (reach == -1e9) return -1e9;
+    Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+    Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e9);
+    Eigen::Vector3d hi = Eigen::Vector3d::Constant(-1e9);
+    int touching = 0;
+    for (const Eigen::Vector3d& p0 : points_com) {
+      const Eigen::Vector3d p = R * p0;
+      if (std::abs(p.y()) > half_w || std::abs(p.z()) > half_h) continue;
+      if (side * p.x() < reach - kTouchBand_m) continue;
+      centre += p;
+      lo = lo.cwiseMin(p);
+      hi = hi.cwiseMax(p);
+      ++touching;
+    }
+    const bool face =
+        flat_faced && hi.y() - lo.y() >= kFaceSpan_m && hi.z() - lo.z() >= kFaceSpan_m;
+    inset = std::min(inset, face ? inset_of(centre / touching) : inset_of(first));
   }
   return inset;
 }
@@ -340,6 +365,8 @@ GraspPlan plan_grasp(const TriangleMesh& mesh, const MeshCase& mc, const HandSpe
       levelling_rotation(resting_face(mesh.vertices_m, com, -Eigen::Vector3d::UnitZ()).normal);
   const double half_w = 0.5 * hand.pad_width_m;
   const double half_h = 0.5 * plan.pad_height_m;
+  // Boxes, the sponge and the foam brick (the manifest's "box" and "other"): flat faces.
+  const bool flat_faced = mc.category == "box" || mc.category == "other";
 
   if (mc.category == "cup") plan.handle = find_handle(mesh);
   if (plan.handle) {
@@ -361,7 +388,7 @@ GraspPlan plan_grasp(const TriangleMesh& mesh, const MeshCase& mc, const HandSpe
     // Only yaws at which both pads meet the object squarely (contact_inset), when any do.
     std::vector<std::pair<double, double>> admissible;
     for (const auto& [yaw, w] : fits) {
-      if (contact_inset(points_com, R_tilt, yaw, half_w, half_h) >= kSquareContactInset_m) {
+      if (contact_inset(points_com, R_tilt, yaw, half_w, half_h, flat_faced) >= kSquareContactInset_m) {
         admissible.emplace_back(yaw, w);
       }
     }
@@ -385,7 +412,8 @@ GraspPlan plan_grasp(const TriangleMesh& mesh, const MeshCase& mc, const HandSpe
   plan.width_x_m = width_x(mesh, plan.yaw_rad);
   plan.engine_width_m = engine_width_x(mesh, plan.yaw_rad);
 
-  const double inset = contact_inset(points_com, R_tilt, plan.yaw_rad, half_w, half_h);
+  const double inset =
+      contact_inset(points_com, R_tilt, plan.yaw_rad, half_w, half_h, flat_faced);
   plan.square_contact = inset >= kSquareContactInset_m;
   os << "yaw " << plan.yaw_rad * 180.0 / std::numbers::pi << " deg (pads touch " << 1e3 * inset
      << " mm inside their edges), width along the pinch "
@@ -416,7 +444,7 @@ class YcbPinch : public testing::TestWithParam<MeshCase> {
         mc.category == "cup" ? MeshCollision::decomposition : MeshCollision::convex_hull;
     // Round objects get the fine hull of the LGC food cards (README "Fine hulls"): with 64
     // vertices a facet spans a pad and meets it at a slant, so a pad touches with its edge.
-    if (mc.category == "fruit" || mc.category == "ball") spec_.object.hull_max_vertices = 400;
+    if (mc.category != "cup") spec_.object.hull_max_vertices = 400;
     spec_.object.mass_kg = mc.mass_kg;
     spec_.object.mu = kMu;
     spec_.object.mu_table = kMuTable;
