@@ -65,7 +65,6 @@ double ContactSolver::pair_coefficient(const btPersistentManifold& m,
 
 void ContactSolver::convertContacts(btPersistentManifold** manifolds, int numManifolds,
                                     const btContactSolverInfo& info) {
-  dt_ = info.m_timeStep;
   patches_.clear();
   for (int i = 0; i < numManifolds; ++i) {
     btPersistentManifold* m = manifolds[i];
@@ -117,6 +116,7 @@ void ContactSolver::convert_patch(btPersistentManifold* m, const ContactPairMate
     centre = normal > 0.0 ? centre / normal : centroid / btScalar(m->getNumContacts());
     const btVector3 n = m->getContactPoint(0).m_normalWorldOnB;
     const double arm = twist_arm_m(material, n, centre, normal / info.m_timeStep);
+    patch.arm_m = arm;
     // Box model: Bullet's clamps, with this arm on its spinning row. Cone model: slack
     // limits; the projection enforces the patch's limit.
     spin = mu * arm;
@@ -200,13 +200,10 @@ ContactSolver::PatchWrench ContactSolver::wrench_of(const Patch& patch) {
   if (patch.spin_row >= 0) {  // Bullet's spinning row: its torque on A is -impulse n
     w.twist = -m_tmpSolverContactRollingFrictionConstraintPool[patch.spin_row].m_appliedImpulse;
   }
-  points_.clear();
   for (int i = 0; i < patch.points; ++i) {
     const btVector3 f = friction_impulse(patch, i);
-    const btVector3& p = contact_point(patch, i).m_positionWorldOnB;
     w.tangential += f;
-    w.twist += (p - w.centre).cross(f).dot(w.n);
-    points_.push_back(p);
+    w.twist += (contact_point(patch, i).m_positionWorldOnB - w.centre).cross(f).dot(w.n);
   }
   return w;
 }
@@ -221,7 +218,7 @@ void ContactSolver::project_patch(const Patch& patch) {
     return;
   }
   const double force_limit = patch.mu * w.normal;
-  const double torque_limit = force_limit * twist_arm_m(*patch.material, w.n, w.centre, w.normal / dt_);
+  const double torque_limit = force_limit * patch.arm_m;
   double load2 = w.tangential.length2() / (force_limit * force_limit);
   if (torque_limit > 0.0) load2 += w.twist * w.twist / (torque_limit * torque_limit);
   const bool spin_allowed = torque_limit > 0.0 || !spin;

@@ -71,14 +71,15 @@ class ContactSolver final : public btSequentialImpulseConstraintSolver {
     int spin_row = -1;       ///< Bullet's twisting row (rolling pool), or -1
     double mu = 0.0;
     const ContactPairMaterial* material = nullptr;
+    /// Twist arm of the patch (contact_patch.h) at the end of the last step [m].
+    double arm_m = 0.0;
     /// Body 0 slid over body 1 at the start of the step faster than sliding_speed_m_s, at
     /// the centre of pressure (translation plus twist rate x twist arm).
     bool sliding = false;
   };
 
   /// A patch's totals on body A (the manifold's body 0) in the current iteration: normal
-  /// impulse, centre of pressure, normal, tangential impulse and twist about the normal;
-  /// leaves the patch's points in `points_`.
+  /// impulse, centre of pressure, normal, tangential impulse and twist about the normal.
   struct PatchWrench {
     double normal = 0.0;
     btVector3 centre{0, 0, 0};
@@ -112,7 +113,6 @@ class ContactSolver final : public btSequentialImpulseConstraintSolver {
   std::vector<Pair> pairs_;
   std::vector<Patch> patches_;          ///< this step's patches
   std::vector<char> friction_in_patch_; ///< per friction row: belongs to a patch
-  double dt_ = 0.0;
   std::vector<btVector3> points_;           ///< scratch: a patch's contact points, world
   std::vector<Eigen::Vector2d> points_2d_;  ///< scratch: the same in the patch plane
 };

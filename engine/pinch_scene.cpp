@@ -62,6 +62,19 @@ Eigen::Matrix3d R_H_P(int pad) {
 
 }  // namespace
 
+std::vector<std::string> SceneSpec::validate() const {
+  std::vector<std::string> problems = world.validate();
+  for (auto& p : object.validate()) problems.push_back(p);
+  for (auto& p : hand.validate()) problems.push_back(p);
+  if (hand.pad_modulus_Pa > 0.0 && object.rolling_friction_m == 0.0) {
+    // Bullet 3.24 creates a contact's twisting row only where its rolling coefficient is > 0.
+    problems.push_back(
+        "object.rolling_friction_m = 0 with hand.pad_modulus_Pa > 0: the pads' twisting "
+        "friction needs a rolling coefficient > 0 (or set hand.pad_modulus_Pa = 0)");
+  }
+  return problems;
+}
+
 struct PinchScene::Impl {
   SceneSpec spec;
   ObjectGeometry geometry;
@@ -103,16 +116,9 @@ struct PinchScene::Impl {
   Eigen::Vector3d object_base_inertia = Eigen::Vector3d::Ones();
 
   explicit Impl(const SceneSpec& s) : spec(s) {
-    std::vector<std::string> problems = spec.world.validate();
-    for (auto& p : spec.object.validate()) problems.push_back(p);
-    for (auto& p : spec.hand.validate()) problems.push_back(p);
-    if (spec.hand.pad_modulus_Pa > 0.0 && spec.object.rolling_friction_m == 0.0) {
-      // Bullet 3.24 creates a contact's twisting row only where its rolling coefficient is > 0.
-      problems.push_back(
-          "object.rolling_friction_m = 0 with hand.pad_modulus_Pa > 0: the pads' twisting "
-          "friction needs a rolling coefficient > 0 (or set hand.pad_modulus_Pa = 0)");
+    if (const auto problems = spec.validate(); !problems.empty()) {
+      throw InputError(join_problems(problems));
     }
-    if (!problems.empty()) throw InputError(join_problems(problems));
     build_world();
     build_table();
     build_object();

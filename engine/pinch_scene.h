@@ -41,6 +41,10 @@ struct SceneSpec {
   /// Height of the grasp axis above the table; negative = at the object's centre of mass.
   double grasp_height_m = -1.0;
   double hand_clearance_m = 0.01;    ///< initial gap between each pad and the object's bounds
+
+  /// Every bad field of the world, object and hand, and of their combination; empty when
+  /// valid.
+  [[nodiscard]] std::vector<std::string> validate() const;
 };
 
 enum class FingerMode { open, close, force };

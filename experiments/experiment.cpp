@@ -294,9 +294,7 @@ ResolvedTrial Experiment::resolve(std::uint64_t trial) const {
     r.policy_params["grip_N"] =
         t.grip.coulomb_factor * t.scene.object.mass_kg * g / (2.0 * t.scene.object.mu);
   }
-  std::vector<std::string> problems = t.scene.object.validate();
-  for (auto& p : t.scene.world.validate()) problems.push_back(p);
-  for (auto& p : t.scene.hand.validate()) problems.push_back(p);
+  std::vector<std::string> problems = t.scene.validate();
   for (auto& p : t.protocol.validate()) problems.push_back(p);
   for (auto& p : t.sensors.validate()) problems.push_back(p);
   if (!problems.empty()) throw InputError(file_.path.string() + ": " + join(problems, "; "));

@@ -129,6 +129,28 @@ engine::TrialMetrics run_pinch_trial(const TrialInputs& in, policies::GripPolicy
     phase_start_s = scene.time_s();
   };
 
+  // One sample of the time series, from the state after the last step.
+  long last_traced_step = -1;
+  const auto emit_trace = [&](const Eigen::Vector3d& object_p_W, const Eigen::Vector3d& hand_p_W) {
+    TraceSample s;
+    s.t_s = scene.time_s();
+    s.phase = phase_name(phase);
+    s.wrist_f_S = wrist.wrench.f_S;
+    s.wrist_tau_S = wrist.wrench.tau_S;
+    s.load_N = wrist.load_N();
+    s.desired_grip_N = desired_grip;
+    s.actuator_N = phase == Phase::settle ? 0.0 : (phase == Phase::close ? desired_grip : actuator);
+    for (int pad = 0; pad < 2; ++pad) {
+      s.pad_normal_N[pad] = measured_pad[pad].normal_N;
+      s.pad_shear_P[pad] = measured_pad[pad].shear_P;
+      s.ideal_pad_normal_N[pad] = ideal_pad[pad].normal_N;
+    }
+    s.object_p_W = object_p_W;
+    s.hand_p_W = hand_p_W;
+    s.slip_mm = 1e3 * slip_m;
+    trace(s);
+  };
+
   for (long k = 0; phase != Phase::done; ++k) {
     const double t = scene.time_s();
     // Phase transitions (decided on the state after the previous step).
@@ -243,24 +265,13 @@ engine::TrialMetrics run_pinch_trial(const TrialInputs& in, policies::GripPolicy
       hold_slip_m = std::max(hold_slip_m, (p_H - *p_hold_H).norm());
     }
     if (trace && (k % trace_every == 0)) {
-      TraceSample s;
-      s.t_s = scene.time_s();
-      s.phase = phase_name(phase);
-      s.wrist_f_S = wrist.wrench.f_S;
-      s.wrist_tau_S = wrist.wrench.tau_S;
-      s.load_N = wrist.load_N();
-      s.desired_grip_N = desired_grip;
-      s.actuator_N = phase == Phase::settle ? 0.0 : (phase == Phase::close ? desired_grip : actuator);
-      for (int pad = 0; pad < 2; ++pad) {
-        s.pad_normal_N[pad] = measured_pad[pad].normal_N;
-        s.pad_shear_P[pad] = measured_pad[pad].shear_P;
-        s.ideal_pad_normal_N[pad] = ideal_pad[pad].normal_N;
-      }
-      s.object_p_W = obj.T_W_B.translation();
-      s.hand_p_W = T_W_Hnow.translation();
-      s.slip_mm = 1e3 * slip_m;
-      trace(s);
+      emit_trace(obj.T_W_B.translation(), T_W_Hnow.translation());
+      last_traced_step = steps;
     }
+  }
+  // The series ends where the trial ended, also when its last step fell between two samples.
+  if (trace && last_traced_step != steps && steps > 0) {
+    emit_trace(scene.object_state().T_W_B.translation(), scene.hand_pose_W().translation());
   }
 
   if (timing) {

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <iostream>
@@ -111,6 +112,35 @@ TEST(StaticHold, TactileAndWristForcesMatchGripAndWeight) {
     EXPECT_NEAR(-w.f_S.z(), mg, kForceTolerance * mg);
     EXPECT_LT(scene.table_normal_force_N(), 1e-9);  // lifted off
     EXPECT_GT(scene.object_state().T_W_B.translation().z(), 0.025 + 0.045);
+  }
+}
+
+// The 24 mm pad lies inside the cube's 50 mm face: its contact polygon is the pad itself, four
+// points at its corners, one in each corner taxel of the 3 x 3 grid, summing to the grip. How
+// the grip splits over the four corners is statically indeterminate between rigid bodies;
+// the solver's split puts the centre of pressure near the pad's centre (measured: 0.8 mm).
+TEST(PadContacts, FlatFaceFillsTheCornerTaxelsAroundACentredPressure) {
+  PinchScene scene(cube_scene(0.1, 0.5));
+  PinchRun run;
+  run.grip_N = 2.0;
+  run.hold_s = 0.5;
+  (void)run_pinch(scene, run);
+  for (int pad = 0; pad < 2; ++pad) {
+    SCOPED_TRACE(testing::Message() << "pad " << pad);
+    std::vector<TactileContact> contacts;
+    scene.pad_contacts(pad, contacts);
+    ASSERT_EQ(contacts.size(), 4u);
+    std::vector<int> taxels;
+    for (const TactileContact& c : contacts) {
+      taxels.push_back(c.taxel);
+      EXPECT_NEAR(std::abs(c.p_P.x()), 0.012, 1e-4);
+      EXPECT_NEAR(std::abs(c.p_P.y()), 0.012, 1e-4);
+    }
+    std::sort(taxels.begin(), taxels.end());
+    EXPECT_EQ(taxels, (std::vector<int>{0, 2, 6, 8}));
+    const PadTotals t = pad_totals(contacts);
+    EXPECT_NEAR(t.normal_N, run.grip_N, kForceTolerance * run.grip_N);
+    EXPECT_LT(t.cop_P.head<2>().norm(), 2e-3);
   }
 }
 

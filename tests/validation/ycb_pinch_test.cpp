@@ -99,7 +99,7 @@ constexpr double kMinLift_m = 0.025;
 /// Largest slide of the object along either pad surface since the lift started. With a 3x
 /// friction margin the contacts stick; 1 mm is far above contact creep. An object pinched
 /// off its centre of mass may instead turn about the pinch axis (the pads' twisting friction
-/// is finite, hand.pad_spinning_friction_m): that is reported, and it is not a slide.
+/// is finite, README "Contacts"): that is reported, and it is not a slide.
 constexpr double kPadSlide_m = 1e-3;
 /// Largest slide of the centre of mass in the hand frame during the 1 s hold. With a 3x
 /// friction margin nothing should slide; 1 mm is far above contact creep and 5x below the

@@ -1,0 +1,80 @@
+// How an experiment's values are resolved (experiments/experiment.h): object card < file
+// values and --set < grid point < random draw; grids of lists and ranges in key order, the
+// last axis fastest; draws within their supports.
+
+#include "experiments/experiment.h"
+#include "test_files.h"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+namespace griplab::experiments {
+namespace {
+
+std::filesystem::path write(const test::TempDir& dir, const std::string& text) {
+  const auto path = dir.path() / "e.toml";
+  std::ofstream(path) << text;
+  return path;
+}
+
+constexpr const char* kBase = R"([experiment]
+trials_per_group = 4
+seed = 3
+[object]
+card = "egg"
+mu = 0.7
+[policy]
+name = "open_loop"
+[sweep]
+"object.mass_kg" = { start = 0.1, stop = 0.3, step = 0.1 }
+"policy.grip_N" = [1.0, 2.0]
+)";
+
+TEST(Resolution, CardThenFileThenGrid) {
+  const test::TempDir dir;
+  const Experiment e(load_experiment(write(dir, kBase), {}));
+  ASSERT_EQ(e.file().group_count(), 6u);  // 3 masses x 2 grips
+  ASSERT_EQ(e.trial_count(), 24u);
+  // Group g = trial / 4; the last axis (policy.grip_N) varies fastest.
+  const double masses[] = {0.1, 0.1, 0.2, 0.2, 0.3, 0.3};
+  for (std::uint64_t g = 0; g < 6; ++g) {
+    const ResolvedTrial r = e.resolve(4 * g + 1);
+    EXPECT_EQ(r.group, g);
+    EXPECT_NEAR(r.inputs.scene.object.mass_kg, masses[g], 1e-12) << g;  // grid over the card
+    EXPECT_DOUBLE_EQ(r.inputs.scene.object.mu, 0.7);  // the file over the card's 0.5
+    EXPECT_EQ(r.object_name, "egg");
+  }
+}
+
+TEST(Resolution, SetFixesASweptKeyAndOverridesTheFile) {
+  const test::TempDir dir;
+  const Experiment e(load_experiment(write(dir, kBase), {"object.mass_kg=0.25", "object.mu=0.9"}));
+  EXPECT_EQ(e.file().group_count(), 2u);
+  EXPECT_DOUBLE_EQ(e.resolve(0).inputs.scene.object.mass_kg, 0.25);
+  EXPECT_DOUBLE_EQ(e.resolve(0).inputs.scene.object.mu, 0.9);
+}
+
+TEST(Resolution, RandomDrawWinsOverTheGridAndStaysInItsSupport) {
+  const test::TempDir dir;
+  const std::string text = std::string(kBase) + R"([random]
+"object.mass_kg" = { relative = 0.05 }
+"object.mu" = { uniform = [0.4, 0.6] }
+)";
+  const Experiment e(load_experiment(write(dir, text), {}));
+  for (std::uint64_t t = 0; t < e.trial_count(); ++t) {
+    const ResolvedTrial r = e.resolve(t);
+    const double grid_mass = 0.1 * (1 + static_cast<double>(r.group / 2));
+    SCOPED_TRACE(testing::Message() << "trial " << t);
+    // relative = 0.05: within 5 % of the grid point's value.
+    EXPECT_LE(std::abs(r.inputs.scene.object.mass_kg / grid_mass - 1.0), 0.05 + 1e-12);
+    EXPECT_GE(r.inputs.scene.object.mu, 0.4);
+    EXPECT_LT(r.inputs.scene.object.mu, 0.6);
+  }
+  // The same trial resolves to the same draw; another trial to another.
+  EXPECT_EQ(e.resolve(5).inputs.scene.object.mu, e.resolve(5).inputs.scene.object.mu);
+  EXPECT_NE(e.resolve(5).inputs.scene.object.mu, e.resolve(6).inputs.scene.object.mu);
+}
+
+}  // namespace
+}  // namespace griplab::experiments
