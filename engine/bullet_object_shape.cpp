@@ -118,6 +118,7 @@ BulletObjectShape build_object_shape(const ObjectSpec& spec, double margin_m) {
     centroid_O = mp.com_m;
     I_centroid_O = mp.inertia_com_kgm2;
     out.surface_points_O = mesh.vertices_m;
+    out.triangles = mesh.triangles.size();
     std::vector<std::vector<Eigen::Vector3d>> hulls;
     if (spec.mesh_collision == MeshCollision::decomposition) {
       DecompositionSettings settings;

@@ -23,6 +23,7 @@ struct BulletObjectShape {
   Eigen::Vector3d principal_inertia_kgm2 = Eigen::Vector3d::Ones();
   double volume_m3 = 0.0;
   std::vector<Eigen::Vector3d> surface_points_O;  ///< mesh vertices (empty for primitives)
+  std::size_t triangles = 0;                       ///< of the mesh (0 for primitives)
   /// Outward normal, in O, of the face the object rests on: for a convex-hull mesh its full
   /// hull's resting face (resting_face.h; kept in the collision hull); -z otherwise.
   Eigen::Vector3d rest_normal_O = -Eigen::Vector3d::UnitZ();

@@ -1,5 +1,7 @@
 #include "engine/mesh_import.h"
 
+#include "engine/mesh_file_bounds.h"
+
 #include "engine/input_error.h"
 #include "engine/mass_properties.h"
 
@@ -350,6 +352,9 @@ TriangleMesh load_mesh(const std::filesystem::path& file, const MeshImportOption
       kSupportedExtensions.end()) {
     fail(file,
          "unsupported format '" + ext + "'; expected one of .obj, .stl, .ply, .gltf, .glb, .dae");
+  }
+  if (const std::string problem = mesh_file_bounds_problem(file, ext); !problem.empty()) {
+    fail(file, problem);
   }
 
   Assimp::Importer importer;

@@ -1,5 +1,7 @@
 #include "experiments/experiment.h"
 
+#include "engine/object_check.h"
+
 #include "engine/input_error.h"
 #include "engine/random.h"
 #include "experiments/number_format.h"
@@ -8,6 +10,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <iomanip>
 #include <set>
 #include <sstream>
 
@@ -178,6 +181,22 @@ double draw(const RandomDraw& d, const FlatConfig& cfg, engine::Rng& rng, Config
   return 0.0;
 }
 
+/// The lowest or highest value draw `d` can take (relative, uniform, log_uniform, or a
+/// bounded normal).
+double support_end(const RandomDraw& d, const FlatConfig& cfg, bool high) {
+  switch (d.kind) {
+    case DistributionKind::relative: {
+      const double nominal = std::get<double>(cfg.at(d.key).value);  // draw() checked it
+      return nominal * (high ? 1.0 + d.a : 1.0 - d.a);
+    }
+    case DistributionKind::uniform:
+    case DistributionKind::log_uniform: return high ? d.b : d.a;
+    case DistributionKind::normal: return high ? d.max : d.min;
+    case DistributionKind::choice: break;
+  }
+  return 0.0;
+}
+
 /// A policy or force-controller parameter's value; they are all numbers.
 double number_of(const std::string& key, const ConfigValue& v) {
   if (!v.is_number()) throw InputError(v.origin + ": " + key + " = " + v.to_text() + ": expected a number");
@@ -220,9 +239,60 @@ Experiment::Experiment(ExperimentFile file) : file_(std::move(file)) {
   for (std::uint64_t g = 0; g < file_.group_count(); ++g) {
     (void)resolve(g * file_.trials_per_group);
   }
+  check_draw_supports();
+  check_meshes();
 }
 
-ResolvedTrial Experiment::resolve(std::uint64_t trial) const {
+void Experiment::check_draw_supports() const {
+  for (const RandomDraw& d : file_.random) {
+    const bool bounded = d.kind == DistributionKind::relative || d.kind == DistributionKind::uniform ||
+                         d.kind == DistributionKind::log_uniform ||
+                         (d.kind == DistributionKind::normal && d.min > -1e300 && d.max < 1e300);
+    if (!bounded) continue;
+    for (std::uint64_t g = 0; g < file_.group_count(); ++g) {
+      for (const bool high : {false, true}) {
+        try {
+          (void)resolve_at(g * file_.trials_per_group, {&d, high});
+        } catch (const InputError& e) {
+          throw InputError(d.origin + ": [random] " + d.key + ": the draw's " +
+                           (high ? "highest" : "lowest") + " value is out of range: " + e.what());
+        }
+      }
+    }
+  }
+}
+
+void Experiment::check_meshes() {
+  std::set<std::string> seen;
+  for (std::uint64_t g = 0; g < file_.group_count(); ++g) {
+    const ResolvedTrial r = resolve(g * file_.trials_per_group);
+    const engine::ObjectSpec& o = r.inputs.scene.object;
+    if (o.shape != engine::ShapeKind::mesh) continue;
+    // What the collision shape depends on; mass and friction do not change it.
+    const std::string key = o.mesh_file.string() + "|" + format_number(o.mesh_scale_to_m) + "|" +
+                            std::to_string(static_cast<int>(o.mesh_collision)) + "|" +
+                            std::to_string(o.hull_max_vertices);
+    if (!seen.insert(key).second) continue;
+    engine::ObjectSummary s;
+    try {
+      s = engine::check_object(o, r.inputs.scene.world.contact_margin_m);
+    } catch (const InputError& e) {
+      throw InputError(file_.path.string() + ": object.mesh = \"" + o.mesh_file.string() +
+                       "\": " + e.what());
+    }
+    std::ostringstream line;
+    line << "mesh " << o.mesh_file.filename().string() << " x " << format_number(o.mesh_scale_to_m)
+         << ": " << s.triangles << " triangles, " << std::fixed << std::setprecision(1)
+         << 1e3 * s.extent_m.x() << " x " << 1e3 * s.extent_m.y() << " x " << 1e3 * s.extent_m.z()
+         << " mm, " << 1e6 * s.volume_m3 << " cm^3, " << s.collision_parts
+         << (s.collision_parts == 1 ? " hull" : " hulls");
+    mesh_lines_.push_back(line.str());
+  }
+}
+
+ResolvedTrial Experiment::resolve(std::uint64_t trial) const { return resolve_at(trial, {}); }
+
+ResolvedTrial Experiment::resolve_at(std::uint64_t trial, const DrawEnd& end) const {
   ResolvedTrial r;
   r.group = trial / file_.trials_per_group;
   const std::uint64_t seed = engine::trial_seed(file_.seed, trial);
@@ -246,10 +316,23 @@ ResolvedTrial Experiment::resolve(std::uint64_t trial) const {
     for (auto& [k, v] : load_flat_toml(path, "object.")) cfg.emplace(k, v);
     cfg.emplace("object.name", ConfigValue{card, path.string()});
   }
+  // A mesh object is named after its file, unless a name comes with it: from the same file
+  // or card, or from --set when the mesh came from --set too.
+  if (const auto mesh = cfg.find("object.mesh"); mesh != cfg.end() && mesh->second.is_text()) {
+    const auto name = cfg.find("object.name");
+    const bool mesh_set = mesh->second.origin.starts_with("--set");
+    const bool name_set = name != cfg.end() && name->second.origin.starts_with("--set");
+    if (name == cfg.end() || (mesh_set && !name_set)) {
+      const std::string stem =
+          std::filesystem::path(std::get<std::string>(mesh->second.value)).stem().string();
+      cfg["object.name"] = ConfigValue{stem, mesh->second.origin};
+    }
+  }
   engine::Rng draws(engine::splitmix64(seed ^ kDrawStream));
   for (const RandomDraw& d : file_.random) {
     ConfigValue v;
-    const double x = draw(d, cfg, draws, v);
+    double x = draw(d, cfg, draws, v);
+    if (&d == end.draw) x = support_end(d, cfg, end.high);
     if (d.kind != DistributionKind::choice) v.value = x;
     cfg[d.key] = v;
   }
@@ -295,7 +378,7 @@ ResolvedTrial Experiment::resolve(std::uint64_t trial) const {
         t.grip.coulomb_factor * t.scene.object.mass_kg * g / (2.0 * t.scene.object.mu);
   }
   std::vector<std::string> problems = t.scene.validate();
-  for (auto& p : t.protocol.validate()) problems.push_back(p);
+  for (auto& p : t.protocol.validate(t.scene.world.time_step_s)) problems.push_back(p);
   for (auto& p : t.sensors.validate()) problems.push_back(p);
   if (!problems.empty()) throw InputError(file_.path.string() + ": " + join(problems, "; "));
   try {

@@ -49,9 +49,25 @@ class Experiment final : public TrialSource {
   [[nodiscard]] TrialRow run_traced(std::uint64_t trial, const TraceSink& trace) const;
   [[nodiscard]] ResolvedTrial resolve(std::uint64_t trial) const;
   [[nodiscard]] const ExperimentFile& file() const { return file_; }
+  /// Every distinct mesh object of the experiment, checked when it was constructed, with a
+  /// line describing it ("mesh muffin.obj x 1: 1 972 triangles, ...").
+  [[nodiscard]] const std::vector<std::string>& mesh_lines() const { return mesh_lines_; }
 
  private:
+  /// A random draw forced to one end of its support (for check_draw_supports).
+  struct DrawEnd {
+    const RandomDraw* draw = nullptr;
+    bool high = false;
+  };
+  [[nodiscard]] ResolvedTrial resolve_at(std::uint64_t trial, const DrawEnd& end) const;
+  /// Every bounded draw at both ends of its support resolves to valid settings, in every
+  /// group. Throws InputError.
+  void check_draw_supports() const;
+  /// Loads, validates and decomposes each distinct mesh object once. Throws InputError.
+  void check_meshes();
+
   ExperimentFile file_;
+  std::vector<std::string> mesh_lines_;
   std::vector<std::string> parameter_keys_;
   std::vector<std::string> swept_keys_;
 };

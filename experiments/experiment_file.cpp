@@ -71,6 +71,11 @@ void flatten(const std::filesystem::path& file, const toml::table& table, const 
 }
 
 toml::table parse_toml(const std::filesystem::path& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) {
+    throw InputError(path.string() + (std::filesystem::exists(path, ec) ? ": not a regular file"
+                                                                        : ": no such file"));
+  }
   std::ifstream in(path);
   if (!in) throw InputError(path.string() + ": cannot open the file");
   try {
@@ -97,7 +102,12 @@ std::vector<ConfigValue> axis_values(const std::filesystem::path& file, const st
       fail(origin, key, "a range needs step > 0 and stop >= start");
     }
     // Values start + i step, rounded to 12 significant digits so 0.1 + 0.2 reads as 0.3.
-    const auto n = static_cast<long>(std::floor((*stop - *start) / *step + 1e-9));
+    const double count = std::floor((*stop - *start) / *step + 1e-9) + 1.0;
+    if (!std::isfinite(count) || count > static_cast<double>(kMaxAxisValues)) {
+      fail(origin, key, "a range of " + (std::isfinite(count) ? std::to_string(count) : "infinitely many") +
+                            " values: at most " + std::to_string(kMaxAxisValues) + " per axis");
+    }
+    const auto n = static_cast<long>(count) - 1;
     for (long i = 0; i <= n; ++i) {
       ConfigValue v;
       v.origin = origin;
@@ -134,6 +144,23 @@ RandomDraw parse_draw(const std::filesystem::path& file, const std::string& key,
     lo = *(*a)[0].value<double>();
     hi = *(*a)[1].value<double>();
   };
+  int kinds = 0;
+  for (const char* kind : {"relative", "uniform", "log_uniform", "normal", "choice"}) {
+    kinds += t.contains(kind) ? 1 : 0;
+  }
+  if (kinds != 1) {
+    fail(d.origin, key, "a draw has exactly one of relative, uniform, log_uniform, normal or "
+                        "choice (found " + std::to_string(kinds) + ")");
+  }
+  for (const auto& [field, unused] : t) {
+    const std::string f(field.str());
+    const bool bound = f == "min" || f == "max";
+    if (bound && !t.contains("normal")) fail(d.origin, key, f + " applies to a normal draw only");
+    if (!bound && f != "relative" && f != "uniform" && f != "log_uniform" && f != "normal" &&
+        f != "choice") {
+      fail(d.origin, key, "unknown field '" + f + "' in a draw");
+    }
+  }
   if (t.contains("relative")) {
     d.kind = DistributionKind::relative;
     const auto r = t["relative"].value<double>();
@@ -238,9 +265,44 @@ void check_trace_trials_in_range(const ExperimentFile& e, const std::string& ori
 
 }  // namespace
 
+namespace {
+
+/// The [experiment] key's integer field, or null for other keys.
+std::uint64_t* experiment_integer(ExperimentFile& e, const std::string& key) {
+  if (key == "experiment.trials_per_group") return &e.trials_per_group;
+  if (key == "experiment.seed") return &e.seed;
+  if (key == "experiment.max_groups") return &e.max_groups;
+  if (key == "experiment.max_trials") return &e.max_trials;
+  return nullptr;
+}
+
+/// Refuses a grid or trial count above the file's bounds, or one that does not fit in 64
+/// bits, before anything is sized by it.
+void check_sizes(const ExperimentFile& e) {
+  std::uint64_t groups = 1;
+  std::string axes;
+  for (const SweepAxis& a : e.sweep) {
+    axes += (axes.empty() ? "" : " x ") + std::to_string(a.values.size());
+    if (groups > e.max_groups / a.values.size()) {
+      throw InputError(e.path.string() + ": [sweep] grid of " + axes +
+                       " values is more than experiment.max_groups = " +
+                       std::to_string(e.max_groups) + " groups (raise it to run such a grid)");
+    }
+    groups *= a.values.size();
+  }
+  if (e.trials_per_group > e.max_trials / groups) {
+    throw InputError(e.path.string() + ": " + std::to_string(groups) + " groups x " +
+                     std::to_string(e.trials_per_group) +
+                     " trials per group is more than experiment.max_trials = " +
+                     std::to_string(e.max_trials) + " (raise it to run more trials)");
+  }
+}
+
+}  // namespace
+
 std::uint64_t ExperimentFile::group_count() const {
   std::uint64_t n = 1;
-  for (const SweepAxis& a : sweep) n *= a.values.size();
+  for (const SweepAxis& a : sweep) n *= a.values.size();  // bounded by check_sizes()
   return n;
 }
 
@@ -268,6 +330,10 @@ FlatConfig load_flat_toml(const std::filesystem::path& path, const std::string& 
 ExperimentFile load_experiment(const std::filesystem::path& path,
                                const std::vector<std::string>& overrides) {
   const toml::table table = parse_toml(path);
+  if (table.empty()) {
+    throw InputError(path.string() + ": no tables: an experiment file needs at least an [object] "
+                     "(README, \"Experiment files\")");
+  }
   ExperimentFile e;
   e.path = path;
   e.name = path.stem().string();
@@ -289,16 +355,17 @@ ExperimentFile load_experiment(const std::filesystem::path& path,
           e.name = en.value<std::string>().value_or(e.name);
         } else if (key == "experiment.description") {
           e.description = en.value<std::string>().value_or("");
-        } else if (key == "experiment.trials_per_group" || key == "experiment.seed") {
+        } else if (std::uint64_t* field = experiment_integer(e, key)) {
           const auto v = en.value<std::int64_t>();
-          if (!v || *v < (key == "experiment.seed" ? 0 : 1)) {
-            fail(where(path, en), key,
-                 key == "experiment.seed" ? "expected an integer >= 0" : "expected an integer >= 1");
+          const std::int64_t min = key == "experiment.seed" ? 0 : 1;
+          if (!v || *v < min) {
+            fail(where(path, en), key, "expected a whole number >= " + std::to_string(min));
           }
-          (key == "experiment.seed" ? e.seed : e.trials_per_group) = static_cast<std::uint64_t>(*v);
+          *field = static_cast<std::uint64_t>(*v);
         } else {
           fail(where(path, en), key,
-               "unknown key (valid: name, description, trials_per_group, seed)");
+               "unknown key (valid: name, description, trials_per_group, seed, max_groups, "
+               "max_trials)");
         }
       }
     } else if (section == "report") {
@@ -344,6 +411,7 @@ ExperimentFile load_experiment(const std::filesystem::path& path,
                      "\": expected one of the [sweep] keys");
   }
 
+  check_sizes(e);
   check_trace_trials_in_range(e, trace_trials_origin);
   const std::uint64_t file_groups = e.group_count();
   const std::uint64_t file_trials_per_group = e.trials_per_group;
@@ -358,12 +426,15 @@ ExperimentFile load_experiment(const std::filesystem::path& path,
     }
     const std::string key = o.substr(0, eq);
     ConfigValue v = parse_cli_value(o.substr(eq + 1), "--set " + key);
-    if (key == "experiment.trials_per_group" || key == "experiment.seed") {
-      if (!v.is_number() || std::get<double>(v.value) < (key == "experiment.seed" ? 0 : 1)) {
-        throw InputError("--set " + o + ": expected an integer");
+    if (std::uint64_t* field = experiment_integer(e, key)) {
+      // Read from the text, exactly: through a double 2^53 + 1 would become 2^53.
+      const auto n = parse_uint64(o.substr(eq + 1));
+      const bool is_seed = key == "experiment.seed";
+      if (!n || (!is_seed && *n == 0)) {
+        throw InputError("--set " + o + ": expected a whole number from " +
+                         (is_seed ? "0" : "1") + " to 18446744073709551615");
       }
-      (key == "experiment.seed" ? e.seed : e.trials_per_group) =
-          static_cast<std::uint64_t>(std::get<double>(v.value));
+      *field = *n;
     } else if (key == kTraceTrialsKey) {
       const std::string origin = "--set";
       std::vector<double> values;
@@ -411,6 +482,7 @@ ExperimentFile load_experiment(const std::filesystem::path& path,
         "); choose others with --set report.trace_trials=[...]";
     e.trace_trials.clear();
   }
+  check_sizes(e);
   check_trace_trials_in_range(e, trace_trials_origin);
   // A --set that fixed the report's axis leaves nothing to lay the paper table out by.
   if (e.report_table != PaperTable::none && !swept(e.report_key)) e.report_table = PaperTable::none;

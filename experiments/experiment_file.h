@@ -43,12 +43,21 @@ struct RandomDraw {
   std::string origin;
 };
 
+/// Size bounds, checked before anything is allocated for them (README, "Limits"): values of
+/// one range axis, grid points, and trials. The last two can be raised in the file's
+/// [experiment] table (max_groups, max_trials) or with --set.
+inline constexpr std::uint64_t kMaxAxisValues = 100000;
+inline constexpr std::uint64_t kDefaultMaxGroups = 1000000;
+inline constexpr std::uint64_t kDefaultMaxTrials = 1000000000;
+
 struct ExperimentFile {
   std::filesystem::path path;
   std::string name;
   std::string description;
   std::uint64_t trials_per_group = 1;
   std::uint64_t seed = 1;
+  std::uint64_t max_groups = kDefaultMaxGroups;
+  std::uint64_t max_trials = kDefaultMaxTrials;
   FlatConfig fixed;                 ///< every value that is neither swept nor random
   std::vector<SweepAxis> sweep;     ///< in key order
   std::vector<RandomDraw> random;   ///< in key order

@@ -8,6 +8,7 @@
 #include "experiments/paper_tables.h"
 #include "experiments/report_writers.h"
 #include "experiments/result_store.h"
+#include "experiments/run_context.h"
 #include "experiments/sweep_runner.h"
 #include "experiments/trace_overlay.h"
 #include "experiments/trace_writer.h"
@@ -16,6 +17,10 @@
 #include <CLI/CLI.hpp>
 
 #include <atomic>
+#include <climits>
+#include <cstdint>
+#include <optional>
+#include <string_view>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
@@ -28,28 +33,56 @@ namespace {
 using namespace griplab;
 using namespace griplab::experiments;
 
+// SIGINT (Ctrl-C) and SIGTERM (what Slurm and `timeout` send) both stop a run gracefully:
+// no new trials, the running ones finish and are recorded, the reports are written. The exit
+// code is the shell's for the signal, 128 + its number.
 std::atomic<bool> g_interrupt{false};
-void on_sigint(int) { g_interrupt = true; }
+std::atomic<int> g_signal{0};
+void on_stop_signal(int signal) {
+  g_signal = signal;
+  g_interrupt = true;
+}
 
 constexpr int kInputErrorExit = 2;
 
-/// "I/N" -> (I, N).
+/// "I/N" -> (I, N), both plain decimal integers with 0 <= I < N.
 std::pair<std::uint64_t, std::uint64_t> parse_shard(const std::string& text) {
   const auto slash = text.find('/');
-  try {
-    if (slash == std::string::npos) throw std::invalid_argument("no slash");
-    const auto i = std::stoull(text.substr(0, slash));
-    const auto n = std::stoull(text.substr(slash + 1));
-    if (n == 0 || i >= n) throw std::invalid_argument("range");
-    return {i, n};
-  } catch (const std::exception&) {
-    throw InputError("--shard " + text + ": expected I/N with 0 <= I < N, e.g. --shard 0/4");
+  const auto i = slash == std::string::npos ? std::nullopt : parse_uint64(std::string_view(text).substr(0, slash));
+  const auto n = slash == std::string::npos ? std::nullopt : parse_uint64(std::string_view(text).substr(slash + 1));
+  if (!i || !n || *n == 0 || *i >= *n) {
+    throw InputError("--shard " + text + ": expected I/N, two whole numbers with 0 <= I < N, "
+                     "e.g. --shard 0/4");
   }
+  return {*i, *n};
+}
+
+/// `--seed` or `--trials`: a plain decimal integer (no sign, point or exponent).
+std::optional<std::uint64_t> integer_option(const std::string& flag, const std::string& text,
+                                            std::uint64_t min) {
+  if (text.empty()) return std::nullopt;
+  const auto v = parse_uint64(text);
+  if (!v || *v < min) {
+    throw InputError(flag + " " + text + ": expected a whole number from " + std::to_string(min) +
+                     " to 18446744073709551615");
+  }
+  return v;
 }
 
 void print_file(const std::filesystem::path& file) {
   std::ifstream in(file);
   if (in) std::cout << in.rdbuf();
+}
+
+/// summary.md from its first table heading on: the results without the context block and
+/// the resolved experiment (which `--verbose` prints too).
+void print_results(const std::filesystem::path& summary_md) {
+  std::ifstream in(summary_md);
+  bool started = false;
+  for (std::string line; std::getline(in, line);) {
+    started = started || line.starts_with("## ");
+    if (started) std::cout << line << "\n";
+  }
 }
 
 /// Appends the experiment's paper-layout table (if it asks for one) to summary.md.
@@ -146,29 +179,31 @@ int main(int argc, char** argv) {
   // Under mpirun with several ranks, rank 0 runs the sweep and the others only run its trials
   // and print nothing (experiments/mpi_runner.h); otherwise no MPI call is made.
   MpiSession mpi(argc, argv);
-  CLI::App app{"griplab: grasp-force policy experiments on Bullet"};
+  CLI::App app{"griplab: grasp-force policy experiments on Bullet", "griplab"};
   app.require_subcommand(1);
 
   std::string experiment;
   std::vector<std::string> sets;
   std::string out_dir;
-  std::optional<std::uint64_t> trials;
-  std::optional<std::uint64_t> seed;
+  std::string trials_text;
+  std::string seed_text;
   unsigned jobs = 0;
   std::string shard = "0/1";
   bool resume = false;
   bool quiet = false;
+  bool verbose = false;
 
   CLI::App* run = app.add_subcommand("run", "run an experiment's trials");
   run->add_option("experiment", experiment, "experiment file or name in experiments/")->required();
   run->add_option("--out", out_dir, "run directory (default runs/NAME)");
-  run->add_option("--trials", trials, "trials per group");
-  run->add_option("--seed", seed, "master seed");
+  run->add_option("--trials", trials_text, "trials per group");
+  run->add_option("--seed", seed_text, "master seed (0 to 2^64 - 1)");
   run->add_option("--jobs", jobs, "worker threads (0 = all cores)");
   run->add_option("--set", sets, "override a value: KEY=VALUE (dotted key)");
   run->add_option("--shard", shard, "run part I of N: I/N");
   run->add_flag("--resume", resume, "finish an interrupted run in --out");
   run->add_flag("--quiet", quiet, "no progress bar, no table");
+  run->add_flag("--verbose", verbose, "print the whole summary.md, context and resolved file too");
 
   std::vector<std::uint64_t> trace_trials;
   CLI::App* trace = app.add_subcommand(
@@ -192,11 +227,49 @@ int main(int argc, char** argv) {
   check->add_option("file", check_file, "experiment file or name")->required();
   check->add_option("--set", sets, "override a value: KEY=VALUE");
 
-  CLI11_PARSE(app, argc, argv);
+  app.add_subcommand("help", "print this help");
+  const RunContext build = make_run_context(0, "");
+  app.set_version_flag("--version", "griplab " + build.griplab_version + " (" + build.git_sha + ")");
+  const std::string usage = app.help();
+  if (argc == 1) {
+    std::cout << usage;
+    return 0;
+  }
+  const auto is_subcommand = [&](const std::string& name) {
+    for (const CLI::App* sub : app.get_subcommands({})) {
+      if (sub->get_name() == name) return true;
+    }
+    return false;
+  };
+  if (const std::string first = argv[1]; !first.starts_with("-") && !is_subcommand(first)) {
+    std::cerr << "griplab: error: unknown subcommand '" << first
+              << "' (expected run, trace, merge, list, check or help)\n";
+    return kInputErrorExit;
+  }
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp&) {
+    std::cout << app.help();
+    return 0;
+  } catch (const CLI::CallForVersion& e) {
+    std::cout << e.what() << "\n";
+    return 0;
+  } catch (const CLI::ParseError& e) {
+    // Usage errors (an unknown subcommand or flag, a missing argument) are input errors.
+    std::cerr << "griplab: error: " << e.what() << "\n"
+              << "run `griplab help` or `griplab SUBCOMMAND --help` for usage\n";
+    return kInputErrorExit;
+  }
+  if (app.got_subcommand("help")) {
+    std::cout << usage;
+    return 0;
+  }
   if (mpi.is_worker() && !run->parsed()) return 0;  // other subcommands: rank 0 alone
 
   try {
     if (run->parsed()) {
+      const auto trials = integer_option("--trials", trials_text, 1);
+      const auto seed = integer_option("--seed", seed_text, 0);
       Experiment e = load(experiment, sets, trials, seed);
       RunOptions o;
       o.out_dir = out_dir.empty() ? std::filesystem::path("runs") / e.name() : std::filesystem::path(out_dir);
@@ -206,18 +279,26 @@ int main(int argc, char** argv) {
       o.quiet = quiet;
       o.experiment_text = e.file().text;
       o.interrupt = &g_interrupt;
-      std::signal(SIGINT, on_sigint);
+      if (!quiet && !mpi.is_worker()) {
+        for (const std::string& line : e.mesh_lines()) std::cerr << "griplab: " << line << "\n";
+      }
+      std::signal(SIGINT, on_stop_signal);
+      std::signal(SIGTERM, on_stop_signal);
       if (mpi.is_worker()) return mpi.serve_trials(e, o);
       const RunSummary s = mpi.active() ? mpi.run_sweep(e, o) : run_sweep(e, o);
       append_paper_table(e, s.out_dir);
       trace_after_run(e, o, s);
       if (!quiet) {
-        print_file(s.out_dir / "summary.md");
+        if (verbose) {
+          print_file(s.out_dir / "summary.md");
+        } else {
+          print_results(s.out_dir / "summary.md");
+        }
         std::cerr << "griplab: " << s.finished << "/" << s.shard_trials << " trials in "
                   << s.out_dir.string() << " (" << format_number(std::round(s.wall_s * 10) / 10)
                   << " s)" << (s.note.empty() ? "" : "; " + s.note) << "\n";
       }
-      return s.exit_code();
+      return s.interrupted && g_signal != 0 ? 128 + g_signal.load() : s.exit_code();
     }
     if (trace->parsed()) {
       Experiment e = load(experiment, sets, std::nullopt, std::nullopt);
@@ -255,6 +336,7 @@ int main(int argc, char** argv) {
         std::cout << (i == 0 ? "; traces trials " : ", ") << e.file().trace_trials[i];
       }
       std::cout << "\n";
+      for (const std::string& line : e.mesh_lines()) std::cout << line << "\n";
       if (!e.file().trace_trials_dropped.empty()) {
         std::cerr << "griplab: " << e.file().trace_trials_dropped << "\n";
       }

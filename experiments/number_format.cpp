@@ -1,5 +1,7 @@
 #include "experiments/number_format.h"
 
+#include <cstdint>
+
 #include <array>
 #include <charconv>
 #include <cmath>
@@ -43,6 +45,18 @@ std::string index_list_text(const std::vector<std::uint64_t>& values) {
   std::string text;
   for (const std::uint64_t v : values) text += (text.empty() ? "" : ", ") + std::to_string(v);
   return text;
+}
+
+std::optional<std::uint64_t> parse_uint64(std::string_view text) {
+  if (text.empty() || text.size() > 20) return std::nullopt;
+  std::uint64_t value = 0;
+  for (const char c : text) {
+    if (c < '0' || c > '9') return std::nullopt;
+    const auto digit = static_cast<std::uint64_t>(c - '0');
+    if (value > (UINT64_MAX - digit) / 10) return std::nullopt;
+    value = 10 * value + digit;
+  }
+  return value;
 }
 
 }  // namespace griplab::experiments

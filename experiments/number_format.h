@@ -28,4 +28,9 @@ void append_number(std::string& out, double value);
 /// Returns nullopt if it is not a number.
 [[nodiscard]] std::optional<double> parse_number(std::string_view text);
 
+/// Every character of `text` a decimal digit, read as an unsigned 64-bit integer exactly;
+/// nullopt for anything else (a sign, a point, an exponent, hex, spaces, empty text, or a
+/// value above 2^64 - 1).
+[[nodiscard]] std::optional<std::uint64_t> parse_uint64(std::string_view text);
+
 }  // namespace griplab::experiments

@@ -54,7 +54,7 @@ std::vector<std::string> SensorSuite::validate() const {
 engine::TrialMetrics run_pinch_trial(const TrialInputs& in, policies::GripPolicy& policy,
                                      policies::GripForceController& controller,
                                      const TraceSink& trace, TrialTiming* timing) {
-  std::vector<std::string> problems = in.protocol.validate();
+  std::vector<std::string> problems = in.protocol.validate(in.scene.world.time_step_s);
   for (auto& p : in.sensors.validate()) problems.push_back(p);
   if (!problems.empty()) {
     std::ostringstream os;

@@ -153,6 +153,9 @@ struct ResultStore::Impl {
     if (sqlite3_exec(db, "BEGIN EXCLUSIVE; COMMIT;", nullptr, nullptr, &error) != SQLITE_OK) {
       const std::string message = error != nullptr ? error : "unknown error";
       sqlite3_free(error);
+      if (message.find("not a database") != std::string::npos) {
+        throw InputError(file.string() + ": not a griplab result store (" + message + ")");
+      }
       throw InputError(file.string() + ": " + message +
                        " (is another griplab process using this run directory?)");
     }
@@ -385,7 +388,13 @@ ResultStore ResultStore::open(const std::filesystem::path& file) {
   impl->file = file;
   impl->connect(/*create=*/false);
   impl->read_meta();
-  impl->prepare_statements();
+  try {
+    impl->prepare_statements();  // fails on a missing or altered trials table
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw InputError(file.string() + ": not a griplab result store (" + e.what() + ")");
+  }
   return ResultStore(std::move(impl));
 }
 

@@ -85,17 +85,22 @@ class RowQueue final {
   bool aborted_ = false;
 };
 
-/// done/total, trials/s and ETA on one stderr line, at most 5 times a second; only on a
-/// terminal and when not quiet.
+/// done/total, trials/s and ETA on stderr unless quiet: on a terminal one line redrawn at
+/// most 5 times a second; otherwise (a batch log) a new line every 10 s.
 class ProgressBar final {
  public:
   ProgressBar(std::uint64_t total, bool quiet)
-      : enabled_(!quiet && isatty(STDERR_FILENO) == 1 && total > 0), total_(total) {}
+      : enabled_(!quiet && total > 0), terminal_(isatty(STDERR_FILENO) == 1), total_(total) {}
 
   void update(std::uint64_t done, bool force = false) {
     if (!enabled_) return;
     const Clock::time_point now = Clock::now();
-    if (!force && now - last_draw_ < std::chrono::milliseconds(200)) return;
+    const auto period = terminal_ ? std::chrono::milliseconds(200) : std::chrono::milliseconds(10000);
+    if (!force && now - last_draw_ < period) return;
+    if (!terminal_ && !force && last_draw_ == Clock::time_point{}) {
+      last_draw_ = now;  // the first log line after one period, not at the start
+      return;
+    }
     last_draw_ = now;
     const double elapsed = seconds_since(start_);
     const double rate = elapsed > 0.0 ? static_cast<double>(done) / elapsed : 0.0;
@@ -111,20 +116,23 @@ class ProgressBar final {
       std::snprintf(text.data(), text.size(), "%02lld:%02lld:%02lld", s / 3600, s / 60 % 60, s % 60);
       eta = text.data();
     }
-    std::fprintf(stderr, "\r[%s] %llu/%llu %5.1f%%  %.1f trials/s  ETA %s ", bar.c_str(),
+    std::fprintf(stderr, "%s[%s] %llu/%llu %5.1f%%  %.1f trials/s  ETA %s%s",
+                 terminal_ ? "\r" : "griplab: ", bar.c_str(),
                  static_cast<unsigned long long>(done), static_cast<unsigned long long>(total_),
-                 100.0 * fraction, rate, eta.c_str());
+                 100.0 * fraction, rate, eta.c_str(), terminal_ ? " " : "\n");
     std::fflush(stderr);
     drawn_ = true;
   }
 
   void finish(std::uint64_t done) {
+    if (!terminal_ && !drawn_) return;  // a short batch run: the summary line says it all
     update(done, /*force=*/true);
-    if (drawn_) std::fputc('\n', stderr);
+    if (drawn_ && terminal_) std::fputc('\n', stderr);
   }
 
  private:
   bool enabled_;
+  bool terminal_;
   std::uint64_t total_;
   Clock::time_point start_ = Clock::now();
   Clock::time_point last_draw_{};

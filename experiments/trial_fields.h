@@ -121,6 +121,8 @@ void visit_trial_fields(V& v, TrialSettings& t) {
   v("protocol.pour_rate_variation", p.pour_rate_variation);
   v("protocol.pour_segments", p.pour_segments);
   v("protocol.trace_rate_Hz", p.trace_rate_Hz);
+  v("protocol.max_sim_s", p.max_sim_s);
+  v("protocol.max_steps", p.max_steps);
 
   const auto sensor = [&](const std::string& prefix, engine::SensorSpec& s) {
     v(prefix + ".rate_Hz", s.rate_Hz);

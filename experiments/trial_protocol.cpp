@@ -1,10 +1,14 @@
 #include "experiments/trial_protocol.h"
 
 #include "engine/field_check.h"
+#include "experiments/number_format.h"
+
+#include <cmath>
+#include <string>
 
 namespace griplab::experiments {
 
-std::vector<std::string> TrialProtocol::validate() const {
+std::vector<std::string> TrialProtocol::validate(double time_step_s) const {
   engine::FieldCheck c("protocol");
   c.non_negative("settle_s", settle_s);
   c.positive("close_timeout_s", close_timeout_s);
@@ -20,8 +24,24 @@ std::vector<std::string> TrialProtocol::validate() const {
             pour_rate_variation, "must be in [0, 1)");
   c.require(pour_segments >= 1 && pour_segments <= 1000, "pour_segments", pour_segments,
             "must be in [1, 1000]");
-  c.positive("trace_rate_Hz", trace_rate_Hz);
-  return std::move(c).problems();
+  c.require(trace_rate_Hz > 0.0 && trace_rate_Hz <= 1e6, "trace_rate_Hz", trace_rate_Hz,
+            "must be in (0, 1e6]");
+  c.require(max_sim_s > 0.0 && max_sim_s <= 1e6, "max_sim_s", max_sim_s, "must be in (0, 1e6]");
+  c.require(max_steps >= 1.0 && max_steps <= 1e12, "max_steps", max_steps, "must be in [1, 1e12]");
+  std::vector<std::string> problems = std::move(c).problems();
+  const double longest = longest_trial_s();
+  if (std::isfinite(longest) && longest > max_sim_s) {
+    problems.push_back("protocol: settle_s + close_timeout_s + squeeze_s + lift_s + hold_s = " +
+                       format_number(longest) + " s: more than protocol.max_sim_s = " +
+                       format_number(max_sim_s) + " s (raise it to run longer trials)");
+  } else if (std::isfinite(longest) && time_step_s > 0.0 && longest / time_step_s > max_steps) {
+    problems.push_back("protocol: " + format_number(longest) + " s at world.time_step_s = " +
+                       format_number(time_step_s) + " s is " +
+                       format_number(std::ceil(longest / time_step_s)) +
+                       " steps: more than protocol.max_steps = " + format_number(max_steps) +
+                       " (raise it to run longer trials)");
+  }
+  return problems;
 }
 
 }  // namespace griplab::experiments

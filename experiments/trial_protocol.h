@@ -37,8 +37,18 @@ struct TrialProtocol {
   double pour_rate_variation = 0.3;
   int pour_segments = 8;
   double trace_rate_Hz = 200.0;       ///< sample rate of `griplab trace` time series
+  /// Bound on one trial's simulated time, settle + close_timeout + squeeze + lift + hold [s]:
+  /// a longer protocol is refused, so that no file can make a trial run for days.
+  double max_sim_s = 600.0;
+  /// Bound on one trial's steps, that simulated time over world.time_step_s.
+  double max_steps = 1e7;
 
-  [[nodiscard]] std::vector<std::string> validate() const;
+  /// The longest a trial can run, in simulated time [s].
+  [[nodiscard]] double longest_trial_s() const {
+    return settle_s + close_timeout_s + squeeze_s + lift_s + hold_s;
+  }
+  /// Every bad field; `time_step_s` is the world's step, for the step bound.
+  [[nodiscard]] std::vector<std::string> validate(double time_step_s) const;
 };
 
 }  // namespace griplab::experiments

@@ -36,7 +36,8 @@ if(TARGET engine_mesh_import_test)
 endif()
 
 # Tests that run the griplab command line need it built.
-foreach(target experiments_cli_determinism_test experiments_cli_trace_trials_test)
+foreach(target experiments_cli_determinism_test experiments_cli_trace_trials_test
+               validation_adversarial_inputs_test)
   if(TARGET ${target})
     add_dependencies(${target} griplab)
   endif()

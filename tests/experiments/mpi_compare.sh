@@ -46,7 +46,7 @@ rows=$(($(wc -l < "$work/single/trials.csv") - 1))
 # Two ranks (one worker), not quiet: rank 0 prints the table and the closing line once.
 mpi 2 run "${short[@]}" --out "$work/mpi2" > "$work/mpi2.out" 2> "$work/mpi2.err"
 expect_same "mpirun -n 2" "$work/mpi2"
-headings=$(grep -c '^# critical_mu' "$work/mpi2.out" || true)
+headings=$(grep -c '^## Object' "$work/mpi2.out" || true)
 closing=$(grep -c '^griplab: 30/30 trials' "$work/mpi2.err" || true)
 if [[ $headings -eq 1 && $closing -eq 1 ]]; then
   echo "ok: only rank 0 prints"
