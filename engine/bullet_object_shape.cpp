@@ -1,10 +1,9 @@
 #include "engine/bullet_object_shape.h"
 
-#include "engine/convex_decomposition.h"
+#include "engine/prepared_mesh.h"
+
 #include "engine/input_error.h"
 #include "engine/mass_properties.h"
-#include "engine/mesh_import.h"
-#include "engine/resting_face.h"
 
 #include <BulletCollision/CollisionShapes/btConvexHullShape.h>
 
@@ -110,33 +109,16 @@ BulletObjectShape build_object_shape(const ObjectSpec& spec, double margin_m) {
     if (spec.shape != ShapeKind::sphere) primitive->setMargin(margin_m);
     out.children.push_back(std::move(primitive));
   } else {
-    MeshImportOptions options;
-    options.scale_to_m = spec.mesh_scale_to_m;
-    const TriangleMesh mesh = load_mesh(spec.mesh_file, options);
-    const MassProperties mp = compute_mass_properties(mesh, spec.mass_kg);
-    out.volume_m3 = mp.volume_m3;
-    centroid_O = mp.com_m;
-    I_centroid_O = mp.inertia_com_kgm2;
-    out.surface_points_O = mesh.vertices_m;
-    out.triangles = mesh.triangles.size();
-    std::vector<std::vector<Eigen::Vector3d>> hulls;
-    if (spec.mesh_collision == MeshCollision::decomposition) {
-      DecompositionSettings settings;
-      settings.max_hull_vertices = spec.hull_max_vertices;
-      for (ConvexPart& part : decompose_convex(mesh, settings)) hulls.push_back(std::move(part.points_m));
-    } else {
-      hulls.push_back(convex_hull_points(mesh, spec.hull_max_vertices));
-      // Keep the face the object rests on: the simplified hull drops vertices, and for a
-      // round scan (fruit, balls) it then rests on a facet or edge that does not carry the
-      // centre of mass, so it rolls or rocks off. The corners of the full hull's resting face
-      // (the stable face nearest the mesh file's down, -z, as scanned; resting_face.h) are
-      // added to the simplified hull; the simplified points lie inside the full hull, so that
-      // face is a face of the collision hull too.
-      const RestingFace rest =
-          resting_face(mesh.vertices_m, mp.com_m + spec.com_offset_m, -Eigen::Vector3d::UnitZ());
-      for (const Eigen::Vector3d& p : rest.support_points_m) hulls.back().push_back(p);
-      out.rest_normal_O = rest.normal;
-    }
+    const std::shared_ptr<const PreparedMesh> prepared =
+        spec.prepared_mesh ? spec.prepared_mesh : prepare_mesh(spec);
+    const MassProperties& unit = prepared->unit_mass;
+    out.volume_m3 = unit.volume_m3;
+    centroid_O = unit.com_m;
+    I_centroid_O = spec.mass_kg * unit.inertia_com_kgm2;
+    out.surface_points_O = prepared->mesh.vertices_m;
+    out.triangles = prepared->mesh.triangles.size();
+    out.rest_normal_O = prepared->rest_normal_O;
+    const auto& hulls = prepared->hulls;
     for (const auto& points : hulls) {
       auto hull = std::make_unique<btConvexHullShape>();
       for (const Eigen::Vector3d& p : points) hull->addPoint(to_bt(p), false);

@@ -6,6 +6,7 @@
 
 #include <array>
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -36,6 +37,8 @@ enum class DamageKind {
   none,          ///< never damaged
   normal_force,  ///< damaged once any pad's normal force exceeds `damage_threshold_N`
 };
+
+struct PreparedMesh;  // prepared_mesh.h
 
 struct ObjectSpec {
   std::string name = "object";
@@ -77,6 +80,9 @@ struct ObjectSpec {
   GraspHeight grasp_at = GraspHeight::centre_of_mass;
   /// Largest slide relative to the hand after lift start that still counts as held.
   double slip_tolerance_m = 0.005;
+  /// The mesh's geometry, loaded and decomposed once per run (prepared_mesh.h) for every spec
+  /// with the same prepared_mesh_key; null: each scene prepares its own.
+  std::shared_ptr<const PreparedMesh> prepared_mesh;
 
   /// Every bad field, as "object.<key> = <value>: <expected>"; empty when valid.
   [[nodiscard]] std::vector<std::string> validate() const;

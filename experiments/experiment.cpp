@@ -1,6 +1,7 @@
 #include "experiments/experiment.h"
 
 #include "engine/object_check.h"
+#include "engine/prepared_mesh.h"
 
 #include "engine/input_error.h"
 #include "engine/random.h"
@@ -10,6 +11,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <iomanip>
 #include <set>
 #include <sstream>
@@ -230,9 +232,13 @@ Experiment::Experiment(ExperimentFile file) : file_(std::move(file)) {
     swept_keys_.push_back(a.key);
     parameter_keys_.push_back(a.key);
   }
+  // A draw on a swept key varies each trial around its grid point: the group (and its label
+  // in the reports) is the grid point, the trial's drawn value its own column.
   for (const RandomDraw& d : file_.random) {
-    if (std::find(parameter_keys_.begin(), parameter_keys_.end(), d.key) == parameter_keys_.end()) {
-      parameter_keys_.push_back(d.key);
+    const bool swept = std::find(swept_keys_.begin(), swept_keys_.end(), d.key) != swept_keys_.end();
+    const std::string column = swept ? d.key + kDrawnSuffix : d.key;
+    if (std::find(parameter_keys_.begin(), parameter_keys_.end(), column) == parameter_keys_.end()) {
+      parameter_keys_.push_back(column);
     }
   }
   // Resolve the first trial of every group: every key, type and range is checked up front.
@@ -263,19 +269,18 @@ void Experiment::check_draw_supports() const {
 }
 
 void Experiment::check_meshes() {
-  std::set<std::string> seen;
   for (std::uint64_t g = 0; g < file_.group_count(); ++g) {
     const ResolvedTrial r = resolve(g * file_.trials_per_group);
     const engine::ObjectSpec& o = r.inputs.scene.object;
     if (o.shape != engine::ShapeKind::mesh) continue;
-    // What the collision shape depends on; mass and friction do not change it.
-    const std::string key = o.mesh_file.string() + "|" + format_number(o.mesh_scale_to_m) + "|" +
-                            std::to_string(static_cast<int>(o.mesh_collision)) + "|" +
-                            std::to_string(o.hull_max_vertices);
-    if (!seen.insert(key).second) continue;
+    const std::string key = engine::prepared_mesh_key(o);
+    if (prepared_.count(key)) continue;
     engine::ObjectSummary s;
     try {
-      s = engine::check_object(o, r.inputs.scene.world.contact_margin_m);
+      engine::ObjectSpec with_mesh = o;
+      with_mesh.prepared_mesh = engine::prepare_mesh(o);
+      s = engine::check_object(with_mesh, r.inputs.scene.world.contact_margin_m);
+      prepared_.emplace(key, with_mesh.prepared_mesh);
     } catch (const InputError& e) {
       throw InputError(file_.path.string() + ": object.mesh = \"" + o.mesh_file.string() +
                        "\": " + e.what());
@@ -328,6 +333,7 @@ ResolvedTrial Experiment::resolve_at(std::uint64_t trial, const DrawEnd& end) co
       cfg["object.name"] = ConfigValue{stem, mesh->second.origin};
     }
   }
+  const FlatConfig grid = cfg;  // the group's values, before this trial's draws
   engine::Rng draws(engine::splitmix64(seed ^ kDrawStream));
   for (const RandomDraw& d : file_.random) {
     ConfigValue v;
@@ -377,6 +383,11 @@ ResolvedTrial Experiment::resolve_at(std::uint64_t trial, const DrawEnd& end) co
     r.policy_params["grip_N"] =
         t.grip.coulomb_factor * t.scene.object.mass_kg * g / (2.0 * t.scene.object.mu);
   }
+  if (t.scene.object.shape == engine::ShapeKind::mesh) {
+    // The mesh loaded and decomposed once, when the experiment was checked.
+    const auto it = prepared_.find(engine::prepared_mesh_key(t.scene.object));
+    if (it != prepared_.end()) t.scene.object.prepared_mesh = it->second;
+  }
   std::vector<std::string> problems = t.scene.validate();
   for (auto& p : t.protocol.validate(t.scene.world.time_step_s)) problems.push_back(p);
   for (auto& p : t.sensors.validate()) problems.push_back(p);
@@ -395,7 +406,15 @@ ResolvedTrial Experiment::resolve_at(std::uint64_t trial, const DrawEnd& end) co
   r.object_name = t.scene.object.name;
   r.policy_name = t.policy;
   r.controller_name = t.force_controller;
-  for (const std::string& key : parameter_keys_) r.parameters.push_back(parameter_of(key, cfg.at(key)));
+  for (const std::string& key : parameter_keys_) {
+    if (key.ends_with(kDrawnSuffix)) {
+      const std::string base = key.substr(0, key.size() - std::strlen(kDrawnSuffix));
+      r.parameters.push_back(parameter_of(key, cfg.at(base)));
+    } else {
+      const bool swept = std::find(swept_keys_.begin(), swept_keys_.end(), key) != swept_keys_.end();
+      r.parameters.push_back(parameter_of(key, swept ? grid.at(key) : cfg.at(key)));
+    }
+  }
   return r;
 }
 

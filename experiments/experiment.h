@@ -13,10 +13,16 @@
 #include "experiments/trial_source.h"
 #include "policies/param_fields.h"
 
+#include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
 namespace griplab::experiments {
+
+/// The column of a trial's drawn value for a key that is also swept: "object.mass_kg (drawn)"
+/// (the key's own column holds the grid point).
+inline constexpr const char* kDrawnSuffix = " (drawn)";
 
 /// Everything needed to run one trial, typed.
 struct ResolvedTrial {
@@ -68,6 +74,9 @@ class Experiment final : public TrialSource {
 
   ExperimentFile file_;
   std::vector<std::string> mesh_lines_;
+  /// Each distinct mesh, loaded and decomposed once (engine/prepared_mesh.h), by key; filled
+  /// by the constructor, read-only after it, so trials on any thread share it.
+  std::map<std::string, std::shared_ptr<const engine::PreparedMesh>> prepared_;
   std::vector<std::string> parameter_keys_;
   std::vector<std::string> swept_keys_;
 };

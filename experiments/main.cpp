@@ -192,6 +192,7 @@ int main(int argc, char** argv) {
   bool resume = false;
   bool quiet = false;
   bool verbose = false;
+  std::string format = "text";
 
   CLI::App* run = app.add_subcommand("run", "run an experiment's trials");
   run->add_option("experiment", experiment, "experiment file or name in experiments/")->required();
@@ -204,6 +205,8 @@ int main(int argc, char** argv) {
   run->add_flag("--resume", resume, "finish an interrupted run in --out");
   run->add_flag("--quiet", quiet, "no progress bar, no table");
   run->add_flag("--verbose", verbose, "print the whole summary.md, context and resolved file too");
+  run->add_option("--format", format, "what a run prints: text (its tables) or json (summary.json)")
+      ->check(CLI::IsMember({"text", "json"}));
 
   std::vector<std::uint64_t> trace_trials;
   CLI::App* trace = app.add_subcommand(
@@ -288,7 +291,9 @@ int main(int argc, char** argv) {
       const RunSummary s = mpi.active() ? mpi.run_sweep(e, o) : run_sweep(e, o);
       append_paper_table(e, s.out_dir);
       trace_after_run(e, o, s);
-      if (!quiet) {
+      if (format == "json") {
+        print_file(s.out_dir / "summary.json");
+      } else if (!quiet) {
         if (verbose) {
           print_file(s.out_dir / "summary.md");
         } else {

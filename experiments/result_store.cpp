@@ -163,6 +163,23 @@ struct ResultStore::Impl {
     exec("PRAGMA synchronous=NORMAL");
   }
 
+  /// The trials with every parameter under its dotted name and the seed as text (SQLite
+  /// integers are signed: a seed >= 2^63 is stored as its two's complement), for queries by
+  /// hand: SELECT "object.mu", outcome FROM trials_named.
+  std::string named_view_sql() const {
+    std::string sql = "CREATE VIEW trials_named AS SELECT trial, grp AS \"group\", "
+                      "CASE WHEN seed < 0 THEN printf('%llu', seed) ELSE CAST(seed AS TEXT) END "
+                      "AS seed, object, policy, outcome, slipped, damaged, peak_grip_N, "
+                      "final_grip_N, peak_contact_N, slip_mm, lift_mm, sim_s, wall_s, invalid_reason";
+    for (std::size_t i = 0; i < meta.parameter_keys.size(); ++i) {
+      std::string name = meta.parameter_keys[i];
+      std::string quoted;
+      for (const char c : name) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
+      sql += ", " + parameter_column(i) + " AS \"" + quoted + "\"";
+    }
+    return sql + " FROM trials";
+  }
+
   void create_schema() {
     std::string trials = "CREATE TABLE trials(trial INTEGER PRIMARY KEY, grp INTEGER, "
                          "seed INTEGER, object TEXT, policy TEXT, outcome TEXT NOT NULL, "
@@ -181,6 +198,7 @@ struct ResultStore::Impl {
     exec("BEGIN");
     exec("CREATE TABLE meta(key TEXT PRIMARY KEY, value TEXT NOT NULL)");
     exec(trials);
+    exec(named_view_sql());
     Statement put(db, "INSERT INTO meta(key, value) VALUES(?, ?)");
     const std::pair<std::string_view, std::string> rows[] = {
         {"format", std::string(kFormat)},

@@ -288,14 +288,20 @@ RunSummary run_sweep(const TrialSource& source, const RunOptions& options) {
   summary.trial_count = wanted.trial_count;
   summary.shard_trials = trials_in_shard(wanted.trial_count, options.shard_index, options.shard_count);
 
-  // Trials an earlier run finished: one bit per trial.
-  std::vector<bool> done(wanted.trial_count, false);
+  // Trials an earlier run finished, sorted: memory grows with what the store holds, not with
+  // the experiment's trial count.
+  std::vector<std::uint64_t> finished;
   store.for_each_finished_trial([&](std::uint64_t trial) {
-    if (trial < done.size() && trial % options.shard_count == options.shard_index) {
-      done[trial] = true;
-      ++summary.resumed;
+    if (trial < wanted.trial_count && trial % options.shard_count == options.shard_index) {
+      finished.push_back(trial);
     }
   });
+  std::sort(finished.begin(), finished.end());
+  finished.erase(std::unique(finished.begin(), finished.end()), finished.end());
+  summary.resumed = finished.size();
+  const auto done = [&](std::uint64_t trial) {
+    return std::binary_search(finished.begin(), finished.end(), trial);
+  };
   summary.finished = summary.resumed;
   const std::uint64_t to_run = summary.shard_trials - summary.resumed;
 
@@ -315,7 +321,7 @@ RunSummary run_sweep(const TrialSource& source, const RunOptions& options) {
       const std::uint64_t position = next_position.fetch_add(1);
       const std::uint64_t trial = options.shard_index + position * options.shard_count;
       if (position >= positions) break;
-      if (done[trial]) continue;
+      if (done(trial)) continue;
       if (!queue.push(run_one(source, trial, keys))) break;
     }
     queue.producer_done();

@@ -1,5 +1,8 @@
 #include "policies/load_grip_filter.h"
 
+#include <sstream>
+#include <string>
+
 #include <algorithm>
 
 namespace griplab::policies {
@@ -10,6 +13,14 @@ std::vector<std::string> LoadGripFilterParams::validate() const {
     errors.push_back(
         detail::cross_field_error(kKeyPrefix, "period_s", period_s, "<", "2 * tau_s", 2.0 * tau_s) +
         " (else Eq. 3's pole is <= 0 and the grip rings)");
+  }
+  // Eq. 3's coefficients have 2 tau + h in a denominator: past ~1e300 s it overflows and the
+  // filter computes NaN. A time constant beyond a day is no filter a trial can show anyway.
+  constexpr double kLongestTau_s = 86400.0;
+  if (tau_s > kLongestTau_s) {
+    std::ostringstream os;
+    os << kKeyPrefix << "tau_s = " << tau_s << ": must be at most 86400 s (a day)";
+    errors.push_back(os.str());
   }
   if (grip_max_N < initial_grip_N) {
     errors.push_back(detail::cross_field_error(kKeyPrefix, "grip_max_N", grip_max_N,

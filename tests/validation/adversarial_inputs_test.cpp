@@ -166,6 +166,7 @@ TEST_F(AdversarialInputs, NumbersAndSizes) {
   expect_refused({"check", "critical_mu", "--set", "protocol.hold_s=1e308"}, "protocol.max_sim_s");
   expect_refused({"check", "critical_mu", "--set", "protocol.lift_s=1e308"}, "protocol.max_sim_s");
   expect_refused({"check", "critical_mu", "--set", "world.time_step_s=1e-9"}, "protocol.max_steps");
+  expect_refused({"check", "kl_sweep", "--set", "policy.tau_s=1e308"}, "policy.tau_s = 1e+308");
   const fs::path fine_step = write("fine_step.toml",
                                    "[object]\nshape = \"box\"\nsize_m = [0.05, 0.05, 0.05]\n"
                                    "[policy]\nname = \"open_loop\"\n"
@@ -198,6 +199,13 @@ TEST_F(AdversarialInputs, FilesAndTheCommandLine) {
     const Outcome o = run_bounded(ok, dir_);
     EXPECT_EQ(o.exit_code, 0) << o.stderr_text;
   }
+  // Run directories that cannot be: a symlink loop, an over-long name.
+  fs::create_directory_symlink(dir_ / "loop_b", dir_ / "loop_a");
+  fs::create_directory_symlink(dir_ / "loop_a", dir_ / "loop_b");
+  expect_refused({"run", "critical_mu", "--quiet", "--out", (dir_ / "loop_a" / "x").string()},
+                 "--out");
+  expect_refused({"run", "critical_mu", "--quiet", "--out", (dir_ / std::string(300, 'a')).string()},
+                 "--out");
   // A run directory whose store is not a griplab store.
   fs::create_directories(dir_ / "not_a_store");
   write("not_a_store/results.sqlite", "this is not a database, not even close to one\n");
