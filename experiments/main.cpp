@@ -173,15 +173,8 @@ int list(const std::string& what) {
   return 0;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  // Under mpirun with several ranks, rank 0 runs the sweep and the others only run its trials
-  // and print nothing (experiments/mpi_runner.h); otherwise no MPI call is made.
-  MpiSession mpi(argc, argv);
-  CLI::App app{"griplab: grasp-force policy experiments on Bullet", "griplab"};
-  app.require_subcommand(1);
-
+/// Every option and argument of every subcommand (CLI11 writes into these).
+struct CliArgs {
   std::string experiment;
   std::vector<std::string> sets;
   std::string out_dir;
@@ -193,46 +186,63 @@ int main(int argc, char** argv) {
   bool quiet = false;
   bool verbose = false;
   std::string format = "text";
+  std::vector<std::uint64_t> trace_trials;
+  std::vector<std::string> shard_dirs;
+  std::string what;
+  std::string check_file;
+};
 
-  CLI::App* run = app.add_subcommand("run", "run an experiment's trials");
-  run->add_option("experiment", experiment, "experiment file or name in experiments/")->required();
-  run->add_option("--out", out_dir, "run directory (default runs/NAME)");
-  run->add_option("--trials", trials_text, "trials per group");
-  run->add_option("--seed", seed_text, "master seed (0 to 2^64 - 1)");
-  run->add_option("--jobs", jobs, "worker threads (0 = all cores)");
-  run->add_option("--set", sets, "override a value: KEY=VALUE (dotted key)");
-  run->add_option("--shard", shard, "run part I of N: I/N");
-  run->add_flag("--resume", resume, "finish an interrupted run in --out");
-  run->add_flag("--quiet", quiet, "no progress bar, no table");
-  run->add_flag("--verbose", verbose, "print the whole summary.md, context and resolved file too");
-  run->add_option("--format", format, "what a run prints: text (its tables) or json (summary.json)")
+struct Subcommands {
+  CLI::App* run = nullptr;
+  CLI::App* trace = nullptr;
+  CLI::App* merge = nullptr;
+  CLI::App* list = nullptr;
+  CLI::App* check = nullptr;
+};
+
+Subcommands add_subcommands(CLI::App& app, CliArgs& a) {
+  Subcommands c;
+  c.run = app.add_subcommand("run", "run an experiment's trials");
+  c.run->add_option("experiment", a.experiment, "experiment file or name in experiments/")->required();
+  c.run->add_option("--out", a.out_dir, "run directory (default runs/NAME)");
+  c.run->add_option("--trials", a.trials_text, "trials per group");
+  c.run->add_option("--seed", a.seed_text, "master seed (0 to 2^64 - 1)");
+  c.run->add_option("--jobs", a.jobs, "worker threads (0 = all cores)");
+  c.run->add_option("--set", a.sets, "override a value: KEY=VALUE (dotted key)");
+  c.run->add_option("--shard", a.shard, "run part I of N: I/N");
+  c.run->add_flag("--resume", a.resume, "finish an interrupted run in --out");
+  c.run->add_flag("--quiet", a.quiet, "no progress bar, no table");
+  c.run->add_flag("--verbose", a.verbose, "print the whole summary.md, context and resolved file too");
+  c.run->add_option("--format", a.format, "what a run prints: text (its tables) or json (summary.json)")
       ->check(CLI::IsMember({"text", "json"}));
 
-  std::vector<std::uint64_t> trace_trials;
-  CLI::App* trace = app.add_subcommand(
+  c.trace = app.add_subcommand(
       "trace", "run trials and write their time series (several: overlaid in one figure)");
-  trace->add_option("experiment", experiment, "experiment file or name")->required();
-  trace->add_option("--set", sets, "override a value: KEY=VALUE");
-  trace->add_option("--trial", trace_trials, "trial index (default 0); repeat for an overlay");
-  trace->add_option("--out", out_dir, "output directory (default runs/NAME-trace)");
+  c.trace->add_option("experiment", a.experiment, "experiment file or name")->required();
+  c.trace->add_option("--set", a.sets, "override a value: KEY=VALUE");
+  c.trace->add_option("--trial", a.trace_trials, "trial index (default 0); repeat for an overlay");
+  c.trace->add_option("--out", a.out_dir, "output directory (default runs/NAME-trace)");
 
-  std::vector<std::string> shard_dirs;
-  CLI::App* merge = app.add_subcommand("merge", "merge shard run directories");
-  merge->add_option("out_dir", out_dir, "merged run directory")->required();
-  merge->add_option("shard_dirs", shard_dirs, "shard run directories")->required();
+  c.merge = app.add_subcommand("merge", "merge shard run directories");
+  c.merge->add_option("out_dir", a.out_dir, "merged run directory")->required();
+  c.merge->add_option("shard_dirs", a.shard_dirs, "shard run directories")->required();
 
-  std::string what;
-  CLI::App* list_cmd = app.add_subcommand("list", "list experiments, objects, policies or keys");
-  list_cmd->add_option("what", what, "experiments | objects | policies | keys");
+  c.list = app.add_subcommand("list", "list experiments, objects, policies or keys");
+  c.list->add_option("what", a.what, "experiments | objects | policies | keys");
 
-  std::string check_file;
-  CLI::App* check = app.add_subcommand("check", "validate an experiment file without running it");
-  check->add_option("file", check_file, "experiment file or name")->required();
-  check->add_option("--set", sets, "override a value: KEY=VALUE");
+  c.check = app.add_subcommand("check", "validate an experiment file without running it");
+  c.check->add_option("file", a.check_file, "experiment file or name")->required();
+  c.check->add_option("--set", a.sets, "override a value: KEY=VALUE");
 
   app.add_subcommand("help", "print this help");
   const RunContext build = make_run_context(0, "");
   app.set_version_flag("--version", "griplab " + build.griplab_version + " (" + build.git_sha + ")");
+  return c;
+}
+
+/// Parses the command line; an exit code when griplab should stop here (usage, help,
+/// version, a usage error), nullopt to go on.
+std::optional<int> parse_command_line(CLI::App& app, int argc, char** argv) {
   const std::string usage = app.help();
   if (argc == 1) {
     std::cout << usage;
@@ -267,86 +277,104 @@ int main(int argc, char** argv) {
     std::cout << usage;
     return 0;
   }
-  if (mpi.is_worker() && !run->parsed()) return 0;  // other subcommands: rank 0 alone
+  return std::nullopt;
+}
 
-  try {
-    if (run->parsed()) {
-      const auto trials = integer_option("--trials", trials_text, 1);
-      const auto seed = integer_option("--seed", seed_text, 0);
-      Experiment e = load(experiment, sets, trials, seed);
-      RunOptions o;
-      o.out_dir = out_dir.empty() ? std::filesystem::path("runs") / e.name() : std::filesystem::path(out_dir);
-      o.jobs = jobs;
-      std::tie(o.shard_index, o.shard_count) = parse_shard(shard);
-      o.resume = resume;
-      o.quiet = quiet;
-      o.experiment_text = e.file().text;
-      o.interrupt = &g_interrupt;
-      if (!quiet && !mpi.is_worker()) {
-        for (const std::string& line : e.mesh_lines()) std::cerr << "griplab: " << line << "\n";
-      }
-      std::signal(SIGINT, on_stop_signal);
-      std::signal(SIGTERM, on_stop_signal);
-      if (mpi.is_worker()) return mpi.serve_trials(e, o);
-      const RunSummary s = mpi.active() ? mpi.run_sweep(e, o) : run_sweep(e, o);
-      append_paper_table(e, s.out_dir);
-      trace_after_run(e, o, s);
-      if (format == "json") {
-        print_file(s.out_dir / "summary.json");
-      } else if (!quiet) {
-        if (verbose) {
-          print_file(s.out_dir / "summary.md");
-        } else {
-          print_results(s.out_dir / "summary.md");
-        }
-        std::cerr << "griplab: " << s.finished << "/" << s.shard_trials << " trials in "
-                  << s.out_dir.string() << " (" << format_number(std::round(s.wall_s * 10) / 10)
-                  << " s)" << (s.note.empty() ? "" : "; " + s.note) << "\n";
-      }
-      return s.interrupted && g_signal != 0 ? 128 + g_signal.load() : s.exit_code();
-    }
-    if (trace->parsed()) {
-      Experiment e = load(experiment, sets, std::nullopt, std::nullopt);
-      const std::filesystem::path dir =
-          out_dir.empty() ? std::filesystem::path("runs") / (e.name() + "-trace") : std::filesystem::path(out_dir);
-      const auto print_row = [](const TrialRow& row, const std::filesystem::path& csv) {
-        std::cout << "trial " << row.trial << ": " << engine::to_string(row.outcome)
-                  << " (peak grip " << format_number(row.metrics.peak_grip_N) << " N, slip "
-                  << format_number(row.metrics.slip_mm) << " mm) -> " << csv.string() << "\n";
-      };
-      if (trace_trials.size() <= 1) {
-        const TraceResult r = write_trace(e, trace_trials.empty() ? 0 : trace_trials[0], dir);
-        print_row(r.row, r.csv);
-        if (!r.note.empty()) std::cerr << "griplab: " << r.note << "\n";
-        return 0;
-      }
-      const TraceOverlayResult r = write_trace_overlay(e, trace_trials, dir);
-      for (std::size_t i = 0; i < r.rows.size(); ++i) print_row(r.rows[i], r.csvs[i]);
-      std::cout << "overlay -> " << (r.figure.empty() ? r.script : r.figure).string() << "\n";
-      if (!r.note.empty()) std::cerr << "griplab: " << r.note << "\n";
-      return 0;
-    }
-    if (merge->parsed()) {
-      std::vector<std::filesystem::path> dirs(shard_dirs.begin(), shard_dirs.end());
-      const RunSummary s = merge_runs(out_dir, dirs);
+int run_command(const CliArgs& a, MpiSession& mpi) {
+  const auto trials = integer_option("--trials", a.trials_text, 1);
+  const auto seed = integer_option("--seed", a.seed_text, 0);
+  Experiment e = load(a.experiment, a.sets, trials, seed);
+  RunOptions o;
+  o.out_dir = a.out_dir.empty() ? std::filesystem::path("runs") / e.name() : std::filesystem::path(a.out_dir);
+  o.jobs = a.jobs;
+  std::tie(o.shard_index, o.shard_count) = parse_shard(a.shard);
+  o.resume = a.resume;
+  o.quiet = a.quiet;
+  o.experiment_text = e.file().text;
+  o.interrupt = &g_interrupt;
+  if (!a.quiet && !mpi.is_worker()) {
+    for (const std::string& line : e.mesh_lines()) std::cerr << "griplab: " << line << "\n";
+  }
+  std::signal(SIGINT, on_stop_signal);
+  std::signal(SIGTERM, on_stop_signal);
+  if (mpi.is_worker()) return mpi.serve_trials(e, o);
+  const RunSummary s = mpi.active() ? mpi.run_sweep(e, o) : run_sweep(e, o);
+  append_paper_table(e, s.out_dir);
+  trace_after_run(e, o, s);
+  if (a.format == "json") {
+    print_file(s.out_dir / "summary.json");
+  } else if (!a.quiet) {
+    if (a.verbose) {
       print_file(s.out_dir / "summary.md");
+    } else {
+      print_results(s.out_dir / "summary.md");
+    }
+    std::cerr << "griplab: " << s.finished << "/" << s.shard_trials << " trials in "
+              << s.out_dir.string() << " (" << format_number(std::round(s.wall_s * 10) / 10)
+              << " s)" << (s.note.empty() ? "" : "; " + s.note) << "\n";
+  }
+  return s.interrupted && g_signal != 0 ? 128 + g_signal.load() : s.exit_code();
+}
+
+int trace_command(const CliArgs& a) {
+  Experiment e = load(a.experiment, a.sets, std::nullopt, std::nullopt);
+  const std::filesystem::path dir =
+      a.out_dir.empty() ? std::filesystem::path("runs") / (e.name() + "-trace") : std::filesystem::path(a.out_dir);
+  const auto print_row = [](const TrialRow& row, const std::filesystem::path& csv) {
+    std::cout << "trial " << row.trial << ": " << engine::to_string(row.outcome)
+              << " (peak grip " << format_number(row.metrics.peak_grip_N) << " N, slip "
+              << format_number(row.metrics.slip_mm) << " mm) -> " << csv.string() << "\n";
+  };
+  if (a.trace_trials.size() <= 1) {
+    const TraceResult r = write_trace(e, a.trace_trials.empty() ? 0 : a.trace_trials[0], dir);
+    print_row(r.row, r.csv);
+    if (!r.note.empty()) std::cerr << "griplab: " << r.note << "\n";
+    return 0;
+  }
+  const TraceOverlayResult r = write_trace_overlay(e, a.trace_trials, dir);
+  for (std::size_t i = 0; i < r.rows.size(); ++i) print_row(r.rows[i], r.csvs[i]);
+  std::cout << "overlay -> " << (r.figure.empty() ? r.script : r.figure).string() << "\n";
+  if (!r.note.empty()) std::cerr << "griplab: " << r.note << "\n";
+  return 0;
+}
+
+int check_command(const CliArgs& a) {
+  Experiment e = load(a.check_file, a.sets, std::nullopt, std::nullopt);
+  std::cout << e.file().path.string() << ": ok, " << e.file().group_count() << " groups x "
+            << e.file().trials_per_group << " trials = " << e.trial_count() << " trials";
+  for (std::size_t i = 0; i < e.file().trace_trials.size(); ++i) {
+    std::cout << (i == 0 ? "; traces trials " : ", ") << e.file().trace_trials[i];
+  }
+  std::cout << "\n";
+  for (const std::string& line : e.mesh_lines()) std::cout << line << "\n";
+  if (!e.file().trace_trials_dropped.empty()) {
+    std::cerr << "griplab: " << e.file().trace_trials_dropped << "\n";
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  // Under mpirun with several ranks, rank 0 runs the sweep and the others only run its trials
+  // and print nothing (experiments/mpi_runner.h); otherwise no MPI call is made.
+  MpiSession mpi(argc, argv);
+  CLI::App app{"griplab: grasp-force policy experiments on Bullet", "griplab"};
+  app.require_subcommand(1);
+  CliArgs args;
+  const Subcommands sub = add_subcommands(app, args);
+  if (const auto stop = parse_command_line(app, argc, argv)) return *stop;
+  if (mpi.is_worker() && !sub.run->parsed()) return 0;  // other subcommands: rank 0 alone
+  try {
+    if (sub.run->parsed()) return run_command(args, mpi);
+    if (sub.trace->parsed()) return trace_command(args);
+    if (sub.merge->parsed()) {
+      const std::vector<std::filesystem::path> dirs(args.shard_dirs.begin(), args.shard_dirs.end());
+      print_file(merge_runs(args.out_dir, dirs).out_dir / "summary.md");
       return 0;
     }
-    if (list_cmd->parsed()) return list(what);
-    if (check->parsed()) {
-      Experiment e = load(check_file, sets, std::nullopt, std::nullopt);
-      std::cout << e.file().path.string() << ": ok, " << e.file().group_count() << " groups x "
-                << e.file().trials_per_group << " trials = " << e.trial_count() << " trials";
-      for (std::size_t i = 0; i < e.file().trace_trials.size(); ++i) {
-        std::cout << (i == 0 ? "; traces trials " : ", ") << e.file().trace_trials[i];
-      }
-      std::cout << "\n";
-      for (const std::string& line : e.mesh_lines()) std::cout << line << "\n";
-      if (!e.file().trace_trials_dropped.empty()) {
-        std::cerr << "griplab: " << e.file().trace_trials_dropped << "\n";
-      }
-      return 0;
-    }
+    if (sub.list->parsed()) return list(args.what);
+    if (sub.check->parsed()) return check_command(args);
   } catch (const InputError& e) {
     std::cerr << "griplab: error: " << e.what() << "\n";
     return kInputErrorExit;
