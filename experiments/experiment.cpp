@@ -243,10 +243,9 @@ Experiment::Experiment(ExperimentFile file) : file_(std::move(file)) {
   }
   // Resolve the first trial of every group: every key, type and range is checked up front.
   for (std::uint64_t g = 0; g < file_.group_count(); ++g) {
-    (void)resolve(g * file_.trials_per_group);
+    prepare_mesh_of(resolve(g * file_.trials_per_group));
   }
   check_draw_supports();
-  check_meshes();
 }
 
 void Experiment::check_draw_supports() const {
@@ -268,31 +267,28 @@ void Experiment::check_draw_supports() const {
   }
 }
 
-void Experiment::check_meshes() {
-  for (std::uint64_t g = 0; g < file_.group_count(); ++g) {
-    const ResolvedTrial r = resolve(g * file_.trials_per_group);
-    const engine::ObjectSpec& o = r.inputs.scene.object;
-    if (o.shape != engine::ShapeKind::mesh) continue;
-    const std::string key = engine::prepared_mesh_key(o);
-    if (prepared_.count(key)) continue;
-    engine::ObjectSummary s;
-    try {
-      engine::ObjectSpec with_mesh = o;
-      with_mesh.prepared_mesh = engine::prepare_mesh(o);
-      s = engine::check_object(with_mesh, r.inputs.scene.world.contact_margin_m);
-      prepared_.emplace(key, with_mesh.prepared_mesh);
-    } catch (const InputError& e) {
-      throw InputError(file_.path.string() + ": object.mesh = \"" + o.mesh_file.string() +
-                       "\": " + e.what());
-    }
-    std::ostringstream line;
-    line << "mesh " << o.mesh_file.filename().string() << " x " << format_number(o.mesh_scale_to_m)
-         << ": " << s.triangles << " triangles, " << std::fixed << std::setprecision(1)
-         << 1e3 * s.extent_m.x() << " x " << 1e3 * s.extent_m.y() << " x " << 1e3 * s.extent_m.z()
-         << " mm, " << 1e6 * s.volume_m3 << " cm^3, " << s.collision_parts
-         << (s.collision_parts == 1 ? " hull" : " hulls");
-    mesh_lines_.push_back(line.str());
+void Experiment::prepare_mesh_of(const ResolvedTrial& r) {
+  const engine::ObjectSpec& o = r.inputs.scene.object;
+  if (o.shape != engine::ShapeKind::mesh) return;
+  const std::string key = engine::prepared_mesh_key(o);
+  if (prepared_.count(key)) return;
+  engine::ObjectSummary s;
+  try {
+    engine::ObjectSpec with_mesh = o;
+    with_mesh.prepared_mesh = engine::prepare_mesh(o);
+    s = engine::check_object(with_mesh, r.inputs.scene.world.contact_margin_m);
+    prepared_.emplace(key, with_mesh.prepared_mesh);
+  } catch (const InputError& e) {
+    throw InputError(file_.path.string() + ": object.mesh = \"" + o.mesh_file.string() +
+                     "\": " + e.what());
   }
+  std::ostringstream line;
+  line << "mesh " << o.mesh_file.filename().string() << " x " << format_number(o.mesh_scale_to_m)
+       << ": " << s.triangles << " triangles, " << std::fixed << std::setprecision(1)
+       << 1e3 * s.extent_m.x() << " x " << 1e3 * s.extent_m.y() << " x " << 1e3 * s.extent_m.z()
+       << " mm, " << 1e6 * s.volume_m3 << " cm^3, " << s.collision_parts
+       << (s.collision_parts == 1 ? " hull" : " hulls");
+  mesh_lines_.push_back(line.str());
 }
 
 ResolvedTrial Experiment::resolve(std::uint64_t trial) const { return resolve_at(trial, {}); }

@@ -69,8 +69,9 @@ class Experiment final : public TrialSource {
   /// Every bounded draw at both ends of its support resolves to valid settings, in every
   /// group. Throws InputError.
   void check_draw_supports() const;
-  /// Loads, validates and decomposes each distinct mesh object once. Throws InputError.
-  void check_meshes();
+  /// Loads, validates and decomposes the trial's mesh object, once per distinct mesh.
+  /// Throws InputError.
+  void prepare_mesh_of(const ResolvedTrial& r);
 
   ExperimentFile file_;
   std::vector<std::string> mesh_lines_;
