@@ -32,11 +32,10 @@ std::vector<std::string> ObjectSpec::validate() const {
       c.positive("size_m[0] (radius)", size_m[0]);
       c.positive("size_m[2] (height)", size_m[2]);
       break;
-    case ShapeKind::mesh:
-      c.positive("scale", mesh_scale_to_m);
-      c.require(hull_max_vertices >= 4, "hull_max_vertices", hull_max_vertices, "must be >= 4");
-      break;
+    case ShapeKind::mesh: break;
   }
+  c.positive("scale", mesh_scale_to_m);
+  c.require(hull_max_vertices >= 4, "hull_max_vertices", hull_max_vertices, "must be >= 4");
   for (int i = 0; i < 3; ++i) {
     c.require(std::isfinite(com_offset_m[i]), "com_offset_m[" + std::to_string(i) + "]",
               com_offset_m[i], "must be finite");

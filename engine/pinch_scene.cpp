@@ -3,6 +3,7 @@
 #include "engine/bullet_object_shape.h"
 #include "engine/contact_dispatcher.h"
 #include "engine/contact_solver.h"
+#include "engine/field_check.h"
 #include "engine/input_error.h"
 #include "engine/resting_face.h"
 
@@ -66,6 +67,12 @@ std::vector<std::string> SceneSpec::validate() const {
   std::vector<std::string> problems = world.validate();
   for (auto& p : object.validate()) problems.push_back(p);
   for (auto& p : hand.validate()) problems.push_back(p);
+  FieldCheck scene("scene");
+  scene.require(std::isfinite(object_yaw_rad), "object_yaw_rad", object_yaw_rad, "must be finite");
+  scene.require(grasp_height_m == -1.0 || grasp_height_m > 0.0, "grasp_height_m", grasp_height_m,
+                "must be -1 (from object.grasp_at) or > 0");
+  scene.non_negative("hand_clearance_m", hand_clearance_m);
+  for (auto& p : std::move(scene).problems()) problems.push_back(p);
   if (hand.pad_modulus_Pa > 0.0 && object.rolling_friction_m == 0.0) {
     // Bullet 3.24 creates a contact's twisting row only where its rolling coefficient is > 0.
     problems.push_back(

@@ -36,27 +36,34 @@ std::size_t edit_distance(std::string_view a, std::string_view b) {
   return row[b.size()];
 }
 
-/// Collects every key of visit_trial_fields with its current value as text.
+/// Collects every key of visit_trial_fields with its default value as text and its doc.
 struct KeyLister {
-  std::vector<std::pair<std::string, std::string>> keys;
-  void operator()(const std::string& k, double& x) { keys.emplace_back(k, format_number(x)); }
-  void operator()(const std::string& k, int& x) { keys.emplace_back(k, std::to_string(x)); }
-  void operator()(const std::string& k, bool& x) { keys.emplace_back(k, x ? "true" : "false"); }
-  void operator()(const std::string& k, std::string& x) { keys.emplace_back(k, "\"" + x + "\""); }
-  void operator()(const std::string& k, std::filesystem::path& x) {
-    keys.emplace_back(k, "\"" + x.string() + "\"");
+  std::vector<KeyInfo> keys;
+  void operator()(const std::string& k, double& x, const KeyDoc& d) { add(k, format_number(x), d); }
+  void operator()(const std::string& k, int& x, const KeyDoc& d) { add(k, std::to_string(x), d); }
+  void operator()(const std::string& k, bool& x, const KeyDoc& d) { add(k, x ? "true" : "false", d); }
+  void operator()(const std::string& k, std::string& x, const KeyDoc& d) { add(k, "\"" + x + "\"", d); }
+  void operator()(const std::string& k, std::filesystem::path& x, const KeyDoc& d) {
+    add(k, "\"" + x.string() + "\"", d);
   }
-  void operator()(const std::string& k, Eigen::Vector3d& x) {
-    keys.emplace_back(k, "[" + format_number(x[0]) + ", " + format_number(x[1]) + ", " +
-                             format_number(x[2]) + "]");
+  void operator()(const std::string& k, Eigen::Vector3d& x, const KeyDoc& d) {
+    add(k, "[" + format_number(x[0]) + ", " + format_number(x[1]) + ", " + format_number(x[2]) + "]", d);
   }
-  template <class E, class... P>
-  void choice(const std::string& k, E& x, std::initializer_list<std::pair<const char*, E>> opts) {
+  template <class E>
+  void choice(const std::string& k, E& x, const KeyDoc& d,
+              std::initializer_list<std::pair<const char*, E>> opts) {
     std::string text;
+    std::string names;
     for (const auto& [name, value] : opts) {
       if (value == x) text = std::string("\"") + name + "\"";
+      names += (names.empty() ? "" : " | ") + std::string(name);
     }
-    keys.emplace_back(k, text);
+    keys.push_back({k, text, d.unit, names, d.meaning});
+  }
+
+ private:
+  void add(const std::string& k, std::string text, const KeyDoc& d) {
+    keys.push_back({k, std::move(text), d.unit, d.range, d.meaning});
   }
 };
 
@@ -65,29 +72,29 @@ class ConfigReader {
  public:
   explicit ConfigReader(const FlatConfig& cfg) : cfg_(cfg) {}
 
-  void operator()(const std::string& k, double& x) {
+  void operator()(const std::string& k, double& x, const KeyDoc&) {
     if (const ConfigValue* v = find(k)) x = number(k, *v);
   }
-  void operator()(const std::string& k, int& x) {
+  void operator()(const std::string& k, int& x, const KeyDoc&) {
     if (const ConfigValue* v = find(k)) {
       const double d = number(k, *v);
       if (d != std::floor(d) || std::abs(d) > 1e9) bad(k, *v, "an integer");
       x = static_cast<int>(d);
     }
   }
-  void operator()(const std::string& k, bool& x) {
+  void operator()(const std::string& k, bool& x, const KeyDoc&) {
     if (const ConfigValue* v = find(k)) {
       if (!std::holds_alternative<bool>(v->value)) bad(k, *v, "true or false");
       x = std::get<bool>(v->value);
     }
   }
-  void operator()(const std::string& k, std::string& x) {
+  void operator()(const std::string& k, std::string& x, const KeyDoc&) {
     if (const ConfigValue* v = find(k)) x = text(k, *v);
   }
-  void operator()(const std::string& k, std::filesystem::path& x) {
+  void operator()(const std::string& k, std::filesystem::path& x, const KeyDoc&) {
     if (const ConfigValue* v = find(k)) x = text(k, *v);
   }
-  void operator()(const std::string& k, Eigen::Vector3d& x) {
+  void operator()(const std::string& k, Eigen::Vector3d& x, const KeyDoc&) {
     if (const ConfigValue* v = find(k)) {
       const auto* list = std::get_if<std::vector<double>>(&v->value);
       if (!list || list->size() != 3) bad(k, *v, "a list of three numbers [x, y, z]");
@@ -95,7 +102,8 @@ class ConfigReader {
     }
   }
   template <class E>
-  void choice(const std::string& k, E& x, std::initializer_list<std::pair<const char*, E>> opts) {
+  void choice(const std::string& k, E& x, const KeyDoc&,
+              std::initializer_list<std::pair<const char*, E>> opts) {
     const ConfigValue* v = find(k);
     if (!v) return;
     const std::string t = text(k, *v);
@@ -219,7 +227,7 @@ ParameterValue parameter_of(const std::string& key, const ConfigValue& v) {
 
 }  // namespace
 
-std::vector<std::pair<std::string, std::string>> list_trial_keys() {
+std::vector<KeyInfo> list_trial_keys() {
   TrialSettings defaults;
   KeyLister lister;
   visit_trial_fields(lister, defaults);
@@ -343,7 +351,7 @@ ResolvedTrial Experiment::resolve_at(std::uint64_t trial, const DrawEnd& end) co
   ConfigReader reader(cfg);
   visit_trial_fields(reader, t);
   std::vector<std::string> known;
-  for (const auto& [k, unused] : list_trial_keys()) known.push_back(k);
+  for (const KeyInfo& k : list_trial_keys()) known.push_back(k.key);
   for (const auto& [key, value] : cfg) {
     if (reader.used().count(key)) continue;
     if (key.starts_with("policy.")) {
@@ -385,6 +393,7 @@ ResolvedTrial Experiment::resolve_at(std::uint64_t trial, const DrawEnd& end) co
     if (it != prepared_.end()) t.scene.object.prepared_mesh = it->second;
   }
   std::vector<std::string> problems = t.scene.validate();
+  for (auto& p : t.grip.validate()) problems.push_back(p);
   for (auto& p : t.protocol.validate(t.scene.world.time_step_s)) problems.push_back(p);
   for (auto& p : t.sensors.validate()) problems.push_back(p);
   if (!problems.empty()) throw InputError(file_.path.string() + ": " + join(problems, "; "));

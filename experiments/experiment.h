@@ -8,6 +8,7 @@
 // --set < grid point < random draws.
 
 #include "experiments/experiment_file.h"
+#include "experiments/key_info.h"
 #include "experiments/pinch_trial.h"
 #include "experiments/trial_fields.h"
 #include "experiments/trial_source.h"
@@ -36,8 +37,8 @@ struct ResolvedTrial {
   std::uint64_t group = 0;
 };
 
-/// Every valid dotted key with its default value as text (for `griplab list keys`).
-[[nodiscard]] std::vector<std::pair<std::string, std::string>> list_trial_keys();
+/// Every key a trial reads, with its default, unit, range and meaning (`griplab list keys`).
+[[nodiscard]] std::vector<KeyInfo> list_trial_keys();
 
 class Experiment final : public TrialSource {
  public:

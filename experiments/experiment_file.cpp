@@ -306,6 +306,27 @@ std::uint64_t ExperimentFile::group_count() const {
   return n;
 }
 
+std::vector<KeyInfo> experiment_file_keys() {
+  const ExperimentFile d;
+  const auto whole = [](std::uint64_t n) { return std::to_string(n); };
+  return {
+      {"experiment.name", "the file's name", "", "text", "name in reports and the run folder"},
+      {"experiment.description", "\"\"", "", "text", "one line for the reports"},
+      {"experiment.trials_per_group", whole(d.trials_per_group), "1", "whole number >= 1",
+       "trials at every grid point (--trials overrides)"},
+      {"experiment.seed", whole(d.seed), "1", "whole number in [0, 2^63) (--seed: [0, 2^64))",
+       "master seed; every trial's seed derives from it and the trial index (--seed overrides)"},
+      {"experiment.max_groups", whole(d.max_groups), "1", "whole number >= 1",
+       "largest grid the file may define; a bigger one is refused"},
+      {"experiment.max_trials", whole(d.max_trials), "1", "whole number >= 1",
+       "largest trial count the file may define; a bigger one is refused"},
+      {"report.table", "\"none\"", "", "bands | none", "paper table laid out by report.key"},
+      {"report.key", "\"\"", "", "a [sweep] key", "the swept key the paper table is laid out by"},
+      {"report.trace_trials", "[]", "", "trial indices < trial count",
+       "trials traced after an unsharded run (trace CSV and figure)"},
+  };
+}
+
 std::filesystem::path griplab_home() {
   if (const char* env = std::getenv("GRIPLAB_HOME"); env && *env) return env;
   return GRIPLAB_SOURCE_DIR;

@@ -16,6 +16,7 @@
 // group runs `trials_per_group` trials. Trial t belongs to group t / trials_per_group.
 
 #include "experiments/config_value.h"
+#include "experiments/key_info.h"
 #include "experiments/paper_tables.h"
 
 #include <cstdint>
@@ -74,6 +75,9 @@ struct ExperimentFile {
   [[nodiscard]] std::uint64_t group_count() const;
   [[nodiscard]] std::uint64_t trial_count() const { return group_count() * trials_per_group; }
 };
+
+/// The keys of an experiment file's [experiment] and [report] tables, for `griplab list keys`.
+[[nodiscard]] std::vector<KeyInfo> experiment_file_keys();
 
 /// Where experiments and object cards live: $GRIPLAB_HOME, else the source tree.
 [[nodiscard]] std::filesystem::path griplab_home();

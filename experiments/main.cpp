@@ -129,6 +129,35 @@ Experiment load(const std::string& name, const std::vector<std::string>& sets,
   return Experiment(load_experiment(find_experiment(name), all));
 }
 
+/// One key per line: `key = default [unit]  valid: range  -- meaning`.
+void print_key(const KeyInfo& k) {
+  std::cout << "  " << k.key << " = " << k.default_text;
+  if (!k.unit.empty()) std::cout << " [" << k.unit << "]";
+  if (!k.range.empty()) std::cout << "  valid: " << k.range;
+  std::cout << "  -- " << k.meaning << "\n";
+}
+
+void print_param_keys(const std::string& prefix, const std::vector<policies::ParamInfo>& fields) {
+  for (const auto& f : fields) {
+    print_key({prefix + f.key, format_number(f.default_value), f.unit, f.valid_range, f.description});
+  }
+}
+
+void print_keys() {
+  std::cout << "experiment file:\n";
+  for (const KeyInfo& k : experiment_file_keys()) print_key(k);
+  std::cout << "trial settings (object cards give object.* keys without the prefix):\n";
+  for (const KeyInfo& k : list_trial_keys()) print_key(k);
+  for (const auto& p : policies::list_policies()) {
+    std::cout << "policy " << p.name << " (policy.KEY, or policy." << p.name << ".KEY):\n";
+    print_param_keys("policy.", policies::policy_params(p.name));
+  }
+  for (const auto& c : policies::list_force_controllers()) {
+    std::cout << "force controller " << c.name << ":\n";
+    print_param_keys("force_controller.", policies::force_controller_params(c.name));
+  }
+}
+
 int list(const std::string& what) {
   const std::filesystem::path home = griplab_home();
   const auto list_dir = [](const std::filesystem::path& dir) {
@@ -163,9 +192,7 @@ int list(const std::string& what) {
       std::cout << "  " << c.name << ": " << c.description << "\n";
     }
   }
-  if (what == "keys") {
-    for (const auto& [k, v] : list_trial_keys()) std::cout << k << " = " << v << "\n";
-  }
+  if (what == "keys") print_keys();
   if (!what.empty() && what != "experiments" && what != "objects" && what != "policies" &&
       what != "keys") {
     throw InputError("list " + what + ": expected experiments, objects, policies or keys");

@@ -4,6 +4,7 @@
 // (ConfigReader), `--set` key checking and close-match suggestions, `griplab list keys`, and
 // echoing. Policy and force-controller parameters have their own tables in policies/.
 
+#include "engine/field_check.h"
 #include "engine/pinch_scene.h"
 #include "experiments/pinch_trial.h"
 
@@ -11,6 +12,7 @@
 
 #include <string>
 #include <utility>
+#include <vector>
 
 namespace griplab::experiments {
 
@@ -19,9 +21,26 @@ namespace griplab::experiments {
 /// (possibly randomized) mass and mu; `grip.initial_N` >= 0 sets the initial grip of any
 /// policy (open_loop: its constant grip), so one random draw serves policies compared side
 /// by side.
+/// What `griplab list keys` says about a key: its unit ("1" when dimensionless, "" for text
+/// and choices), its valid values as `validate()` checks them, and one line of meaning.
+struct KeyDoc {
+  const char* unit;
+  const char* range;
+  const char* meaning;
+};
+
 struct GripSettings {
   double coulomb_factor = 0.0;
   double initial_N = -1.0;
+
+  /// Every bad field, as "grip.<key> = <value>: <expected>"; empty when valid.
+  [[nodiscard]] std::vector<std::string> validate() const {
+    engine::FieldCheck c("grip");
+    c.non_negative("coulomb_factor", coulomb_factor);
+    c.require(initial_N == -1.0 || initial_N >= 0.0, "initial_N", initial_N,
+              "must be -1 (the policy's own) or >= 0");
+    return std::move(c).problems();
+  }
 };
 
 struct TrialSettings {
@@ -41,104 +60,104 @@ void visit_trial_fields(V& v, TrialSettings& t) {
   using engine::MeshCollision;
   using engine::ShapeKind;
   engine::WorldSettings& w = t.scene.world;
-  v("world.time_step_s", w.time_step_s);
-  v("world.gravity_z_m_s2", w.gravity_z_m_s2);
-  v("world.solver_iterations", w.solver_iterations);
-  v("world.split_impulse", w.split_impulse);
-  v("world.split_impulse_erp", w.split_impulse_erp);
-  v("world.contact_margin_m", w.contact_margin_m);
-  v("world.contact_breaking_threshold_m", w.contact_breaking_threshold_m);
-  v.choice("world.friction_model", w.friction_model,
+  v("world.time_step_s", w.time_step_s, {"s", "(0, 0.01]", "fixed simulation step"});
+  v("world.gravity_z_m_s2", w.gravity_z_m_s2, {"m/s^2", "< 0", "gravity along world z (z is up)"});
+  v("world.solver_iterations", w.solver_iterations, {"1", ">= 1", "sequential-impulse solver iterations per step"});
+  v("world.split_impulse", w.split_impulse, {"", "true | false", "keep position correction out of the contact impulses the sensors read"});
+  v("world.split_impulse_erp", w.split_impulse_erp, {"1", "(0, 1]", "position-correction factor of the split-impulse pass"});
+  v("world.contact_margin_m", w.contact_margin_m, {"m", "(0, 0.01)", "collision margin of every convex shape"});
+  v("world.contact_breaking_threshold_m", w.contact_breaking_threshold_m, {"m", "> 0", "distance under which a pair keeps a contact point"});
+  v.choice("world.friction_model", w.friction_model, {"", "", "Coulomb cone with pad patches, or Bullet's per-direction box"},
            {std::pair{"box", FrictionModel::box}, std::pair{"cone", FrictionModel::cone}});
-  v("world.max_speed_m_s", w.max_speed_m_s);
-  v("world.sliding_speed_m_s", w.sliding_speed_m_s);
+  v("world.max_speed_m_s", w.max_speed_m_s, {"m/s", "> 0", "a body faster than this is an explosion: the trial is invalid"});
+  v("world.sliding_speed_m_s", w.sliding_speed_m_s, {"m/s", "> 0", "a contact sliding faster than this uses the kinetic coefficient"});
 
   engine::HandSpec& h = t.scene.hand;
-  v("hand.palm_mass_kg", h.palm_mass_kg);
-  v("hand.finger_mass_kg", h.finger_mass_kg);
-  v("hand.finger_length_m", h.finger_length_m);
-  v("hand.max_opening_m", h.max_opening_m);
-  v("hand.pad_width_m", h.pad_width_m);
-  v("hand.pad_height_m", h.pad_height_m);
-  v("hand.pad_thickness_m", h.pad_thickness_m);
-  v("hand.taxels_y", h.taxels_y);
-  v("hand.taxels_z", h.taxels_z);
-  v("hand.pad_modulus_Pa", h.pad_modulus_Pa);
-  v("hand.pad_stiffness_N_per_m", h.pad_stiffness_N_per_m);
-  v("hand.pad_damping_N_s_per_m", h.pad_damping_N_s_per_m);
-  v("hand.pad_shear_stiffness_N_per_m", h.pad_shear_stiffness_N_per_m);
-  v("hand.pad_shear_damping_N_s_per_m", h.pad_shear_damping_N_s_per_m);
-  v("hand.pad_mass_kg", h.pad_mass_kg);
-  v("hand.closing_speed_m_s", h.closing_speed_m_s);
-  v("hand.finger_motor_force_N", h.finger_motor_force_N);
-  v("hand.max_grip_N", h.max_grip_N);
+  v("hand.palm_mass_kg", h.palm_mass_kg, {"kg", "> 0", "mass of the gripper's palm"});
+  v("hand.finger_mass_kg", h.finger_mass_kg, {"kg", "> 0", "mass of each finger"});
+  v("hand.finger_length_m", h.finger_length_m, {"m", "> 0", "palm underside to pad centre"});
+  v("hand.max_opening_m", h.max_opening_m, {"m", "> 0", "largest gap between the pad surfaces"});
+  v("hand.pad_width_m", h.pad_width_m, {"m", "> 0", "pad extent along the hand's y"});
+  v("hand.pad_height_m", h.pad_height_m, {"m", "> 0", "pad extent along the hand's z"});
+  v("hand.pad_thickness_m", h.pad_thickness_m, {"m", "> 0", "pad thickness along the closing axis"});
+  v("hand.taxels_y", h.taxels_y, {"1", "[1, 32]", "taxel columns across the pad width"});
+  v("hand.taxels_z", h.taxels_z, {"1", "[1, 32]", "taxel rows across the pad height"});
+  v("hand.pad_modulus_Pa", h.pad_modulus_Pa, {"Pa", "0 or [1e4, 1e11]", "Young's modulus of the pad elastomer (Hertz twist arm); 0 = rigid pad"});
+  v("hand.pad_stiffness_N_per_m", h.pad_stiffness_N_per_m, {"N/m", ">= 0", "normal contact stiffness of the pads; 0 = rigid contacts"});
+  v("hand.pad_damping_N_s_per_m", h.pad_damping_N_s_per_m, {"N s/m", ">= 0", "normal contact damping of the pads"});
+  v("hand.pad_shear_stiffness_N_per_m", h.pad_shear_stiffness_N_per_m, {"N/m", ">= 0", "tangential spring between pad and finger; 0 = pad rigid on its finger"});
+  v("hand.pad_shear_damping_N_s_per_m", h.pad_shear_damping_N_s_per_m, {"N s/m", ">= 0", "tangential damping between pad and finger"});
+  v("hand.pad_mass_kg", h.pad_mass_kg, {"kg", "> 0", "mass of each pad (used when the pads hang on shear springs)"});
+  v("hand.closing_speed_m_s", h.closing_speed_m_s, {"m/s", "> 0", "finger speed while closing onto the object"});
+  v("hand.finger_motor_force_N", h.finger_motor_force_N, {"N", "> 0", "force limit of the finger motor while opening or closing"});
+  v("hand.max_grip_N", h.max_grip_N, {"N", "> 0", "actuator saturation of the grip"});
 
   engine::ObjectSpec& o = t.scene.object;
-  v("object.card", t.object_card);
-  v("object.name", o.name);
-  v.choice("object.shape", o.shape,
+  v("object.card", t.object_card, {"", "a card in assets/objects", "object card that fills the object.* keys a file leaves open"});
+  v("object.name", o.name, {"", "text", "name in reports (default: the card's or mesh file's name)"});
+  v.choice("object.shape", o.shape, {"", "", "primitive shape or a mesh file"},
            {std::pair{"box", ShapeKind::box}, std::pair{"sphere", ShapeKind::sphere},
             std::pair{"cylinder", ShapeKind::cylinder}, std::pair{"mesh", ShapeKind::mesh}});
-  v("object.size_m", o.size_m);
-  v("object.mesh", o.mesh_file);
-  v("object.scale", o.mesh_scale_to_m);
-  v.choice("object.collision", o.mesh_collision,
+  v("object.size_m", o.size_m, {"m", "each > 0", "box: full extents [x, y, z]; sphere: [radius]; cylinder: [radius, -, height]"});
+  v("object.mesh", o.mesh_file, {"", "a mesh file (relative to the experiment file's folder)", "mesh file for shape = \"mesh\" (obj, stl, ply, ...)"});
+  v("object.scale", o.mesh_scale_to_m, {"m per mesh unit", "> 0", "scale from mesh units to metres (0.001 for millimetre meshes)"});
+  v.choice("object.collision", o.mesh_collision, {"", "", "one convex hull or a convex decomposition of the mesh"},
            {std::pair{"convex_hull", MeshCollision::convex_hull},
             std::pair{"decomposition", MeshCollision::decomposition}});
-  v("object.hull_max_vertices", o.hull_max_vertices);
-  v("object.mass_kg", o.mass_kg);
-  v("object.com_offset_m", o.com_offset_m);
-  v("object.mu", o.mu);
-  v("object.mu_table", o.mu_table);
-  v("object.mu_kinetic", o.mu_kinetic);
-  v("object.restitution", o.restitution);
-  v("object.rolling_friction_m", o.rolling_friction_m);
-  v("object.contact_radius_m", o.contact_radius_m);
-  v.choice("object.damage", o.damage,
+  v("object.hull_max_vertices", o.hull_max_vertices, {"1", ">= 4", "vertex budget of each convex hull"});
+  v("object.mass_kg", o.mass_kg, {"kg", "> 0", "object mass"});
+  v("object.com_offset_m", o.com_offset_m, {"m", "finite", "centre of mass relative to the uniform-density centroid, shape frame"});
+  v("object.mu", o.mu, {"1", "(0, 5]", "finger-object static friction coefficient (exact, per pair)"});
+  v("object.mu_table", o.mu_table, {"1", "[0, 5]", "object-table friction coefficient (exact, per pair)"});
+  v("object.mu_kinetic", o.mu_kinetic, {"1", "-1 or (0, mu]", "kinetic finger-object coefficient while sliding; -1 = mu"});
+  v("object.restitution", o.restitution, {"1", "[0, 1]", "coefficient of restitution"});
+  v("object.rolling_friction_m", o.rolling_friction_m, {"m", "[0, 0.01]; > 0 with hand.pad_modulus_Pa > 0", "rolling resistance length (largest rolling torque = N x this)"});
+  v("object.contact_radius_m", o.contact_radius_m, {"m", "0 or [1e-4, 10]", "object curvature radius at the pads, for the Hertz twist arm; 0 = half width"});
+  v.choice("object.damage", o.damage, {"", "", "damage criterion"},
            {std::pair{"none", DamageKind::none}, std::pair{"normal_force", DamageKind::normal_force}});
-  v("object.damage_threshold_N", o.damage_threshold_N);
-  v("object.damage_window_s", o.damage_window_s);
-  v("object.slip_tolerance_m", o.slip_tolerance_m);
-  v.choice("object.grasp_at", o.grasp_at,
+  v("object.damage_threshold_N", o.damage_threshold_N, {"N", ">= 0 (> 0 with damage = normal_force)", "windowed pad normal force above which the object is damaged"});
+  v("object.damage_window_s", o.damage_window_s, {"s", "> 0", "averaging window of the damage criterion"});
+  v("object.slip_tolerance_m", o.slip_tolerance_m, {"m", "> 0", "largest slide relative to the hand after lift start that still counts as held"});
+  v.choice("object.grasp_at", o.grasp_at, {"", "", "height of the grasp axis when scene.grasp_height_m is not set"},
            {std::pair{"centre_of_mass", engine::GraspHeight::centre_of_mass},
             std::pair{"widest", engine::GraspHeight::widest}});
 
-  v("scene.object_yaw_rad", t.scene.object_yaw_rad);
-  v("scene.grasp_height_m", t.scene.grasp_height_m);
-  v("scene.hand_clearance_m", t.scene.hand_clearance_m);
+  v("scene.object_yaw_rad", t.scene.object_yaw_rad, {"rad", "finite", "initial rotation of the object about world z"});
+  v("scene.grasp_height_m", t.scene.grasp_height_m, {"m", "-1 or > 0", "height of the grasp axis above the table; -1 = from object.grasp_at"});
+  v("scene.hand_clearance_m", t.scene.hand_clearance_m, {"m", ">= 0", "initial gap between each pad and the object's bounds"});
 
   TrialProtocol& p = t.protocol;
-  v("protocol.settle_s", p.settle_s);
-  v("protocol.close_timeout_s", p.close_timeout_s);
-  v("protocol.contact_threshold_N", p.contact_threshold_N);
-  v("protocol.squeeze_s", p.squeeze_s);
-  v("protocol.lift_height_m", p.lift_height_m);
-  v("protocol.lift_s", p.lift_s);
-  v("protocol.hold_s", p.hold_s);
-  v("protocol.pour_mass_kg", p.pour_mass_kg);
-  v("protocol.pour_start_s", p.pour_start_s);
-  v("protocol.pour_s", p.pour_s);
-  v("protocol.pour_rate_variation", p.pour_rate_variation);
-  v("protocol.pour_segments", p.pour_segments);
-  v("protocol.trace_rate_Hz", p.trace_rate_Hz);
-  v("protocol.max_sim_s", p.max_sim_s);
-  v("protocol.max_steps", p.max_steps);
+  v("protocol.settle_s", p.settle_s, {"s", ">= 0", "hand open, the object settles on the table"});
+  v("protocol.close_timeout_s", p.close_timeout_s, {"s", "> 0", "longest the fingers may take to reach the object"});
+  v("protocol.contact_threshold_N", p.contact_threshold_N, {"N", "> 0", "ideal pad normal force that counts as touching"});
+  v("protocol.squeeze_s", p.squeeze_s, {"s", ">= 0", "fingers push with the initial grip while the object still rests"});
+  v("protocol.lift_height_m", p.lift_height_m, {"m", ">= 0", "height the wrist rises on a cosine profile"});
+  v("protocol.lift_s", p.lift_s, {"s", "> 0", "duration of the lift"});
+  v("protocol.hold_s", p.hold_s, {"s", ">= 0", "duration of the hold after the lift (slip is judged here)"});
+  v("protocol.pour_mass_kg", p.pour_mass_kg, {"kg", ">= 0", "mass poured into the object during the hold; 0 = none"});
+  v("protocol.pour_start_s", p.pour_start_s, {"s", ">= 0", "start of the pour, from the start of the hold"});
+  v("protocol.pour_s", p.pour_s, {"s", "> 0", "duration of the pour"});
+  v("protocol.pour_rate_variation", p.pour_rate_variation, {"1", "[0, 1)", "relative random variation of the pour rate per segment"});
+  v("protocol.pour_segments", p.pour_segments, {"1", "[1, 1000]", "equal time slices of the pour, each with its own rate"});
+  v("protocol.trace_rate_Hz", p.trace_rate_Hz, {"Hz", "(0, 1e6]", "sample rate of `griplab trace` time series"});
+  v("protocol.max_sim_s", p.max_sim_s, {"s", "(0, 1e6]", "bound on one trial's simulated time; longer protocols are refused"});
+  v("protocol.max_steps", p.max_steps, {"1", "[1, 1e12]", "bound on one trial's steps; more are refused"});
 
-  const auto sensor = [&](const std::string& prefix, engine::SensorSpec& s) {
-    v(prefix + ".rate_Hz", s.rate_Hz);
-    v(prefix + ".range_min", s.range_min);
-    v(prefix + ".range_max", s.range_max);
-    v(prefix + ".resolution", s.resolution);
-    v(prefix + ".noise_std", s.noise_std);
+  const auto sensor = [&](const std::string& prefix, const char* unit, engine::SensorSpec& s) {
+    v(prefix + ".rate_Hz", s.rate_Hz, {"Hz", "(0, 1e5]", "sample rate of the channel"});
+    v(prefix + ".range_min", s.range_min, {unit, "< range_max", "smallest reportable value"});
+    v(prefix + ".range_max", s.range_max, {unit, "> range_min", "largest reportable value"});
+    v(prefix + ".resolution", s.resolution, {unit, ">= 0", "quantization step; 0 = continuous"});
+    v(prefix + ".noise_std", s.noise_std, {unit, ">= 0", "standard deviation of additive Gaussian noise"});
   };
-  sensor("sensors.wrist", t.sensors.wrist_force);
-  sensor("sensors.wrist_torque", t.sensors.wrist_torque);
-  sensor("sensors.tactile", t.sensors.tactile);
+  sensor("sensors.wrist", "N", t.sensors.wrist_force);
+  sensor("sensors.wrist_torque", "N m", t.sensors.wrist_torque);
+  sensor("sensors.tactile", "N", t.sensors.tactile);
 
-  v("grip.coulomb_factor", t.grip.coulomb_factor);
-  v("grip.initial_N", t.grip.initial_N);
-  v("policy.name", t.policy);
-  v("force_controller.name", t.force_controller);
+  v("grip.coulomb_factor", t.grip.coulomb_factor, {"1", ">= 0", "> 0: open-loop grip of factor x m g / (2 mu) from the trial's mass and mu"});
+  v("grip.initial_N", t.grip.initial_N, {"N", "-1 or >= 0", "initial grip of any policy (open_loop: its constant grip); -1 = the policy's own"});
+  v("policy.name", t.policy, {"", "see `griplab list policies`", "grip policy that runs the trial"});
+  v("force_controller.name", t.force_controller, {"", "see `griplab list policies`", "force loop between the policy and the finger actuators"});
 }
 
 }  // namespace griplab::experiments
