@@ -6,6 +6,7 @@
 #include "engine/field_check.h"
 #include "engine/input_error.h"
 #include "engine/resting_face.h"
+#include "engine/wrist_load_cell.h"
 
 #include <btBulletDynamicsCommon.h>
 
@@ -629,12 +630,12 @@ double PinchScene::time_s() const { return impl_->time_s; }
 double PinchScene::time_step_s() const { return impl_->spec.world.time_step_s; }
 const ObjectGeometry& PinchScene::object_geometry() const { return impl_->geometry; }
 Eigen::Isometry3d PinchScene::initial_hand_pose_W() const { return impl_->initial_T_W_H; }
-void PinchScene::pad_contacts(int pad, std::vector<TactileContact>& out) const {
-  if (pad != 0 && pad != 1) throw std::invalid_argument("pad_contacts: pad must be 0 or 1");
+void PinchScene::tactile_contacts(int pad, std::vector<TactileContact>& out) const {
+  if (pad != 0 && pad != 1) throw std::invalid_argument("tactile_contacts: pad sensor must be 0 or 1");
   impl_->pad_contacts(pad, out);
 }
-Eigen::Isometry3d PinchScene::pad_pose_W(int pad) const {
-  if (pad != 0 && pad != 1) throw std::invalid_argument("pad_pose_W: pad must be 0 or 1");
+Eigen::Isometry3d PinchScene::tactile_pose_W(int pad) const {
+  if (pad != 0 && pad != 1) throw std::invalid_argument("tactile_pose_W: pad sensor must be 0 or 1");
   return impl_->pad_pose_W(pad);
 }
 Wrench PinchScene::wrist_wrench() const { return impl_->wrist_wrench(); }
@@ -662,6 +663,6 @@ double PinchScene::finger_opening_m() const {
 
 double PinchScene::table_normal_force_N() const { return impl_->table_normal_force_N(); }
 std::string PinchScene::failure() const { return impl_->failure(); }
-double PinchScene::bullet_wall_s() const { return impl_->bullet_wall_s; }
+double PinchScene::physics_wall_s() const { return impl_->bullet_wall_s; }
 
 }  // namespace griplab::engine

@@ -19,10 +19,9 @@
 // object with exactly the commanded grip. The two actuator reactions on the palm are equal,
 // opposite and on one line, so they cancel and are not applied.
 
-#include "engine/contact_record.h"
 #include "engine/hand_spec.h"
 #include "engine/object_spec.h"
-#include "engine/wrist_load_cell.h"
+#include "engine/scene.h"
 #include "engine/world_settings.h"
 
 #include <Eigen/Geometry>
@@ -54,12 +53,6 @@ struct FingerCommand {
   double grip_N = 0.0;  ///< force limit while closing; exact force in `force` mode
 };
 
-struct BodyState {
-  Eigen::Isometry3d T_W_B = Eigen::Isometry3d::Identity();  ///< body (centre of mass) pose
-  Eigen::Vector3d v_W = Eigen::Vector3d::Zero();            ///< centre-of-mass velocity [m/s]
-  Eigen::Vector3d w_W = Eigen::Vector3d::Zero();            ///< angular velocity [rad/s]
-};
-
 /// What the scene computed about the object when it was built.
 struct ObjectGeometry {
   double volume_m3 = 0.0;
@@ -69,52 +62,38 @@ struct ObjectGeometry {
   int collision_parts = 1;           ///< convex pieces of the collision shape
 };
 
-class PinchScene final {
+class PinchScene final : public Scene {
  public:
   /// Builds the world. Throws InputError for bad specs or meshes.
   explicit PinchScene(const SceneSpec& spec);
-  ~PinchScene();
-  PinchScene(const PinchScene&) = delete;
-  PinchScene& operator=(const PinchScene&) = delete;
+  ~PinchScene() override;
 
-  /// Pose of the hand frame H that the arm reaches at the end of the next step.
-  void set_hand_target(const Eigen::Isometry3d& T_W_H);
+  // Scene. Tactile sensors: 0 the left pad, 1 the right pad (frames P, contact_record.h).
+  void step() override;
+  [[nodiscard]] double time_s() const override;
+  [[nodiscard]] double time_step_s() const override;
+  void set_hand_target(const Eigen::Isometry3d& T_W_H) override;
+  [[nodiscard]] Eigen::Isometry3d initial_hand_pose_W() const override;
+  [[nodiscard]] Eigen::Isometry3d hand_pose_W() const override;
+  [[nodiscard]] int tactile_sensor_count() const override { return 2; }
+  void tactile_contacts(int sensor, std::vector<TactileContact>& out) const override;
+  [[nodiscard]] Eigen::Isometry3d tactile_pose_W(int sensor) const override;
+  [[nodiscard]] Wrench wrist_wrench() const override;
+  [[nodiscard]] BodyState object_state() const override;
+  void set_object_mass(double mass_kg) override;
+  void apply_object_force(const Eigen::Vector3d& f_W) override;
+  [[nodiscard]] double table_normal_force_N() const override;
+  [[nodiscard]] std::string failure() const override;
+  [[nodiscard]] double physics_wall_s() const override;
+
+  // The parallel jaw's own commands and state.
   void command_fingers(const FingerCommand& command);
-  /// Changes the object's mass (inertia scaled with it), e.g. a cup being filled.
-  void set_object_mass(double mass_kg);
-  /// A force on the object's centre of mass during the next step only (a perturbation or a
-  /// pull), world frame [N].
-  void apply_object_force(const Eigen::Vector3d& f_W);
   /// A torque on the object during the next step only, world frame [N m]; applied as its
   /// angular impulse at the start of the step (pinch_scene.cpp says why).
   void apply_object_torque(const Eigen::Vector3d& tau_W);
-  /// Advances one fixed step.
-  void step();
-
-  [[nodiscard]] double time_s() const;
-  [[nodiscard]] double time_step_s() const;
   [[nodiscard]] const ObjectGeometry& object_geometry() const;
-  [[nodiscard]] Eigen::Isometry3d initial_hand_pose_W() const;
-
-  /// Ideal contacts between pad `pad` (0 left, 1 right) and the object, from the last step.
-  /// `out` is cleared and refilled, so a caller that keeps it allocates nothing per step.
-  void pad_contacts(int pad, std::vector<TactileContact>& out) const;
-  /// Ideal, untared wrench of the hand on the arm, sensor frame S, from the last step.
-  [[nodiscard]] Wrench wrist_wrench() const;
-  [[nodiscard]] BodyState object_state() const;
-  /// Pose of pad `pad`'s frame P (contact_record.h) in the world, from the last step.
-  [[nodiscard]] Eigen::Isometry3d pad_pose_W(int pad) const;
-  /// Actual hand frame pose (from the palm body).
-  [[nodiscard]] Eigen::Isometry3d hand_pose_W() const;
   /// Gap between the two pad surfaces [m].
   [[nodiscard]] double finger_opening_m() const;
-  /// Total normal force the table exerts on the object, from the last step [N].
-  [[nodiscard]] double table_normal_force_N() const;
-  /// Empty while the simulation is sound; otherwise why it failed (NaN, explosion, tunnelling).
-  [[nodiscard]] std::string failure() const;
-
-  /// Wall time spent inside Bullet's stepSimulation since construction [s] (for benchmarks).
-  [[nodiscard]] double bullet_wall_s() const;
 
  private:
   struct Impl;

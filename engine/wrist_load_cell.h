@@ -9,15 +9,11 @@
 
 #include "engine/random.h"
 #include "engine/sensor_spec.h"
+#include "engine/wrench.h"
 
 #include <Eigen/Core>
 
 namespace griplab::engine {
-
-struct Wrench {
-  Eigen::Vector3d f_S = Eigen::Vector3d::Zero();    ///< force on the arm [N]
-  Eigen::Vector3d tau_S = Eigen::Vector3d::Zero();  ///< torque on the arm about S [N m]
-};
 
 struct WristReading {
   Wrench wrench;

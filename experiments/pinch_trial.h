@@ -1,16 +1,15 @@
 #pragma once
 // One closed-loop pinch trial: scene + arm protocol + sensors + grip policy, to an outcome.
 //
-// Composition only: the physics is engine::PinchScene, the decisions are a
-// policies::GripPolicy, and this file wires sensors to the policy at their own rates:
-//   tactile pads  every 1/sensors.tactile.rate_Hz   (sample and hold)
-//   wrist cell    every 1/sensors.wrist.rate_Hz     (tared when the trial starts)
-//   policy        every policy.period_s(), on the latest held readings
+// Composition only: the physics is engine::PinchScene, the readings come from a
+// SensorSampler (sensor_sampler.h: each channel at its own rate, sample and hold), the
+// decisions from a policies::GripPolicy called every policy.period_s() on the held
+// Observation, and the finger force from a policies::GripForceController.
 // Metrics come from the ideal (noise-free) state; the policy sees only noisy readings.
 
 #include "engine/pinch_scene.h"
-#include "engine/sensor_spec.h"
 #include "engine/trial_outcome.h"
+#include "experiments/sensor_sampler.h"
 #include "experiments/trial_protocol.h"
 #include "policies/grip_force_controller.h"
 #include "policies/grip_policy.h"
@@ -22,14 +21,6 @@
 #include <string>
 
 namespace griplab::experiments {
-
-struct SensorSuite {
-  engine::SensorSpec wrist_force{.rate_Hz = 100.0};
-  engine::SensorSpec wrist_torque{.rate_Hz = 100.0};
-  engine::SensorSpec tactile{.rate_Hz = 50.0, .range_min = 0.0, .range_max = 1e9};
-
-  [[nodiscard]] std::vector<std::string> validate() const;
-};
 
 /// One row of a trial's time series (`griplab trace`).
 struct TraceSample {

@@ -41,9 +41,9 @@ LoadGripFilter::LoadGripFilter(const Params& params)
       b_(params_.K_L * params_.period_s / (params_.period_s + 2.0 * params_.tau_s)),
       a_((params_.period_s - 2.0 * params_.tau_s) / (params_.period_s + 2.0 * params_.tau_s)) {}
 
-double LoadGripFilter::update(const GripPolicyInput& input) {
-  const double filter_N = b_ * (input.load_N + state_.load_prev_N) - a_ * state_.filter_N;
-  state_ = {input.load_N, filter_N};
+double LoadGripFilter::update(const Observation& observation) {
+  const double filter_N = b_ * (observation.wrist.load_N + state_.load_prev_N) - a_ * state_.filter_N;
+  state_ = {observation.wrist.load_N, filter_N};
   return std::clamp(filter_N, params_.initial_grip_N, params_.grip_max_N);
 }
 

@@ -95,7 +95,7 @@ class LoadGripFilter final : public GripPolicy {
   /// Throws std::invalid_argument naming every bad parameter.
   explicit LoadGripFilter(const Params& params = {});
 
-  double update(const GripPolicyInput& input) override;
+  double update(const Observation& observation) override;
   [[nodiscard]] double period_s() const override { return params_.period_s; }
   void reset() override { state_ = {}; }
   [[nodiscard]] std::string_view name() const override { return kName; }

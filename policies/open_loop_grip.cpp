@@ -11,6 +11,6 @@ OpenLoopGripParams validated(const OpenLoopGripParams& params) {
 
 OpenLoopGrip::OpenLoopGrip(const Params& params) : params_(validated(params)) {}
 
-double OpenLoopGrip::update(const GripPolicyInput& /*input*/) { return params_.grip_N; }
+double OpenLoopGrip::update(const Observation& /*observation*/) { return params_.grip_N; }
 
 }  // namespace griplab::policies

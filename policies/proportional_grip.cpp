@@ -22,8 +22,8 @@ ProportionalGripParams validated(const ProportionalGripParams& params) {
 
 ProportionalGrip::ProportionalGrip(const Params& params) : params_(validated(params)) {}
 
-double ProportionalGrip::update(const GripPolicyInput& input) {
-  return std::clamp(params_.K_L * input.load_N, params_.initial_grip_N, params_.grip_max_N);
+double ProportionalGrip::update(const Observation& observation) {
+  return std::clamp(params_.K_L * observation.wrist.load_N, params_.initial_grip_N, params_.grip_max_N);
 }
 
 }  // namespace griplab::policies

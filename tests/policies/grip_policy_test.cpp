@@ -14,20 +14,20 @@ namespace griplab::policies {
 namespace {
 
 /// A lift, a slip and a refill: loads that exercise every policy's state.
-std::vector<GripPolicyInput> readings(double period_s) {
-  std::vector<GripPolicyInput> inputs;
+std::vector<Observation> readings(double period_s) {
+  std::vector<Observation> inputs;
   for (int k = 0; k < 400; ++k) {
-    GripPolicyInput input;
+    Observation input;
     input.t_s = k * period_s;
-    input.load_N = k < 100 ? 0.012 * k : 1.2 - 0.3 * std::sin(0.07 * k);
-    input.measured_grip_N = 0.5 + 0.001 * k;
-    input.wrist_force_S = Eigen::Vector3d(0.01 * k, 0.0, -input.load_N);
+    input.wrist.load_N = k < 100 ? 0.012 * k : 1.2 - 0.3 * std::sin(0.07 * k);
+    input.tactile.assign(2, TactileObservation{.normal_N = 0.5 + 0.001 * k});
+    input.wrist.f_S = Eigen::Vector3d(0.01 * k, 0.0, -input.wrist.load_N);
     inputs.push_back(input);
   }
   return inputs;
 }
 
-std::vector<double> run(GripPolicy& policy, const std::vector<GripPolicyInput>& inputs) {
+std::vector<double> run(GripPolicy& policy, const std::vector<Observation>& inputs) {
   std::vector<double> grips_N;
   for (const auto& input : inputs) grips_N.push_back(policy.update(input));
   return grips_N;

@@ -24,9 +24,9 @@ std::vector<double> run(GripPolicy& policy, const std::vector<double>& loads_N) 
   std::vector<double> grips_N;
   grips_N.reserve(loads_N.size());
   for (std::size_t k = 0; k < loads_N.size(); ++k) {
-    GripPolicyInput input;
+    Observation input;
     input.t_s = static_cast<double>(k) * policy.period_s();
-    input.load_N = loads_N[k];
+    input.wrist.load_N = loads_N[k];
     grips_N.push_back(policy.update(input));
   }
   return grips_N;

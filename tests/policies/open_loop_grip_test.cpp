@@ -18,19 +18,19 @@ TEST(OpenLoopGripTest, ReturnsConstantGripWhateverTheReadings) {
   EXPECT_EQ(policy.name(), "open_loop");
   EXPECT_EQ(policy.period_s(), params.period_s);
   for (const double load_N : {-1.0, 0.0, 0.5, 3.0, 100.0}) {
-    GripPolicyInput input;
-    input.load_N = load_N;
-    input.measured_grip_N = 0.5 * load_N;
-    input.wrist_force_S = Eigen::Vector3d(load_N, -load_N, 2.0 * load_N);
+    Observation input;
+    input.wrist.load_N = load_N;
+    input.tactile.assign(2, TactileObservation{.normal_N = 0.5 * load_N});
+    input.wrist.f_S = Eigen::Vector3d(load_N, -load_N, 2.0 * load_N);
     EXPECT_EQ(policy.update(input), 2.0);
   }
   policy.reset();
-  EXPECT_EQ(policy.update(GripPolicyInput{}), 2.0);
+  EXPECT_EQ(policy.update(Observation{}), 2.0);
 }
 
 TEST(OpenLoopGripTest, DefaultIsThePapersClosingGrip) {
   OpenLoopGrip policy;
-  EXPECT_EQ(policy.update(GripPolicyInput{}), 0.5);
+  EXPECT_EQ(policy.update(Observation{}), 0.5);
 }
 
 TEST(OpenLoopGripTest, RejectsInvalidParametersNamingKey) {

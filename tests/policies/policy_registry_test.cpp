@@ -63,10 +63,10 @@ TEST(PolicyRegistryTest, ParsesParameterValues) {
   EXPECT_EQ(filter->params().grip_max_N, std::numeric_limits<double>::infinity());
 
   const auto open = make_policy("open_loop", {{"grip_N", 2.0}});
-  EXPECT_EQ(open->update(GripPolicyInput{}), 2.0);
+  EXPECT_EQ(open->update(Observation{}), 2.0);
   const auto proportional = make_policy("proportional", {{"K_L", 1.0}, {"grip_max_N", 3.0}});
-  GripPolicyInput heavy;
-  heavy.load_N = 10.0;
+  Observation heavy;
+  heavy.wrist.load_N = 10.0;
   EXPECT_EQ(proportional->update(heavy), 3.0);
 }
 

@@ -28,7 +28,7 @@ Totals read_pads(const PinchScene& scene) {
   Totals t;
   std::vector<TactileContact> contacts;
   for (int p = 0; p < 2; ++p) {
-    scene.pad_contacts(p, contacts);
+    scene.tactile_contacts(p, contacts);
     t.pad[p] = pad_totals(contacts);
   }
   return t;
@@ -128,7 +128,7 @@ TEST(PadContacts, FlatFaceFillsTheCornerTaxelsAroundACentredPressure) {
   for (int pad = 0; pad < 2; ++pad) {
     SCOPED_TRACE(testing::Message() << "pad " << pad);
     std::vector<TactileContact> contacts;
-    scene.pad_contacts(pad, contacts);
+    scene.tactile_contacts(pad, contacts);
     ASSERT_EQ(contacts.size(), 4u);
     std::vector<int> taxels;
     for (const TactileContact& c : contacts) {
@@ -256,7 +256,7 @@ void close_and_squeeze(PinchScene& scene, double grip_N) {
 
 /// Orientation of the object in pad 0's frame.
 Eigen::Matrix3d R_pad_object(const PinchScene& scene) {
-  return scene.pad_pose_W(0).linear().transpose() * scene.object_state().T_W_B.linear();
+  return scene.tactile_pose_W(0).linear().transpose() * scene.object_state().T_W_B.linear();
 }
 
 /// Rotation of the object on the pads about the pinch axis (pad 0's normal) since `R0`, an

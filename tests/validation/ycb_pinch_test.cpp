@@ -473,7 +473,7 @@ double rotation_angle(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b) {
 }
 
 PadTotals pad_total(const PinchScene& scene, int pad, std::vector<TactileContact>& buffer) {
-  scene.pad_contacts(pad, buffer);
+  scene.tactile_contacts(pad, buffer);
   return pad_totals(buffer);
 }
 
@@ -589,11 +589,11 @@ TEST_P(YcbPinch, PinchLiftHold) {
   Eigen::Vector3d x_B[2];
   Eigen::Vector2d x_P0[2];
   auto on_pad = [&](int pad, const Eigen::Vector3d& point_B) {
-    return Eigen::Vector2d((scene.pad_pose_W(pad).inverse() * scene.object_state().T_W_B *
+    return Eigen::Vector2d((scene.tactile_pose_W(pad).inverse() * scene.object_state().T_W_B *
                             point_B).head<2>());
   };
   for (int pad = 0; pad < 2; ++pad) {
-    scene.pad_contacts(pad, buffer);
+    scene.tactile_contacts(pad, buffer);
     Eigen::Vector3d centre_P = Eigen::Vector3d::Zero();
     double total_N = 0.0;
     for (const TactileContact& c : buffer) {
@@ -601,7 +601,7 @@ TEST_P(YcbPinch, PinchLiftHold) {
       total_N += c.normal_N();
     }
     ASSERT_GT(total_N, 0.0) << "pad " << pad << " has no contact at the start of the lift";
-    x_B[pad] = scene.object_state().T_W_B.inverse() * (scene.pad_pose_W(pad) * (centre_P / total_N));
+    x_B[pad] = scene.object_state().T_W_B.inverse() * (scene.tactile_pose_W(pad) * (centre_P / total_N));
     x_P0[pad] = on_pad(pad, x_B[pad]);
   }
   double slide_pad[2] = {0.0, 0.0};
@@ -641,7 +641,7 @@ TEST_P(YcbPinch, PinchLiftHold) {
   const double lift = scene.object_state().T_W_B.translation().z() - z_lift0;
   std::size_t points[2] = {0, 0};
   for (int p = 0; p < 2; ++p) {
-    scene.pad_contacts(p, buffer);
+    scene.tactile_contacts(p, buffer);
     points[p] = buffer.size();
   }
 
