@@ -6,6 +6,7 @@
 #include "engine/field_check.h"
 #include "engine/input_error.h"
 #include "engine/resting_face.h"
+#include "engine/table_placement.h"
 #include "engine/wrist_load_cell.h"
 
 #include <btBulletDynamicsCommon.h>
@@ -195,30 +196,12 @@ struct PinchScene::Impl {
     geometry.volume_m3 = object_shape.volume_m3;
     geometry.collision_parts = static_cast<int>(object_shape.children.size());
 
-    // Shape frame O in the world: yawed, centre of mass above the origin, and the lowest point
-    // of the collision shape (hull or primitive, with its convex margin: the surface Bullet
-    // collides) exactly on the table, so the object neither starts in the table nor drops.
-    // The world AABB, and with it the width along the closing axis, is the exact extent of
-    // the yawed collision shape (its support points along the world axes), not the box of the
-    // rotated mesh bounds, which overestimates the width at yaws between the mesh axes.
-    Eigen::Isometry3d T_W_O = Eigen::Isometry3d::Identity();
-    // A scan rests on its hull's resting face (resting_face.h), a few degrees at most off the
-    // mesh's xy plane: the object is first tilted (smallest rotation) so that face lies flat,
-    // then yawed, so it starts at rest instead of tipping and rolling onto it.
-    const Eigen::Matrix3d R_tilt = levelling_rotation(object_shape.rest_normal_O);
-    T_W_O.linear() =
-        Eigen::AngleAxisd(spec.object_yaw_rad, Eigen::Vector3d::UnitZ()).matrix() * R_tilt;
-    Eigen::Vector3d lo = Eigen::Vector3d::Zero();
-    Eigen::Vector3d hi = Eigen::Vector3d::Zero();
-    for (int axis = 0; axis < 3; ++axis) {
-      const Eigen::Vector3d e_O = T_W_O.linear().transpose() * Eigen::Vector3d::Unit(axis);
-      hi[axis] = (T_W_O.linear() * support_point_O(object_shape, e_O))[axis];
-      lo[axis] = (T_W_O.linear() * support_point_O(object_shape, -e_O))[axis];
-    }
-    const Eigen::Vector3d com_rot = T_W_O.linear() * object_shape.T_O_B.translation();
-    T_W_O.translation() = Eigen::Vector3d(-com_rot.x(), -com_rot.y(), -lo.z());
+    const TablePlacement placed = place_on_table(object_shape, spec.object_yaw_rad);
+    const Eigen::Isometry3d& T_W_O = placed.T_W_O;
+    const Eigen::Vector3d& lo = placed.lo_W;
+    const Eigen::Vector3d& hi = placed.hi_W;
     geometry.half_extent_W = 0.5 * (hi - lo);
-    const Eigen::Isometry3d T_W_B = T_W_O * object_shape.T_O_B;
+    const Eigen::Isometry3d& T_W_B = placed.T_W_B;
 
     object_base_mass_kg = o.mass_kg;
     object_base_inertia = object_shape.principal_inertia_kgm2;
