@@ -13,7 +13,8 @@ packages=(
   build-essential cmake pkg-config git ca-certificates
   libbullet-dev libbullet-extras-dev libeigen3-dev libassimp-dev
   libtomlplusplus-dev libcli11-dev nlohmann-json3-dev libsqlite3-dev libtbb-dev
-  libfcl-dev libccd-dev googletest libgtest-dev libgmock-dev libbenchmark-dev
+  libfcl-dev libccd-dev liburdfdom-dev libtinyxml-dev
+  googletest libgtest-dev libgmock-dev libbenchmark-dev
   gnuplot-nox libopenmpi-dev openmpi-bin
 )
 

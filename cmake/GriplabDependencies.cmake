@@ -5,6 +5,10 @@ pkg_check_modules(BULLET64 REQUIRED IMPORTED_TARGET bullet-float64)
 find_library(GRIPLAB_HACD_LIB NAMES HACD-float64 REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(assimp REQUIRED)
+# URDF robot descriptions (engine/robot/); TinyXML (urdfdom's own XML parser) reads the joints
+# in file order, which urdfdom keeps only in name-sorted maps.
+find_package(urdfdom REQUIRED)
+pkg_check_modules(TINYXML REQUIRED IMPORTED_TARGET tinyxml)
 find_package(tomlplusplus QUIET)
 if(NOT TARGET tomlplusplus::tomlplusplus)
   pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)

@@ -9,6 +9,13 @@
 
 namespace griplab::engine {
 
+/// The problems as one line, "a; b; c" (for an InputError that lists every bad field).
+[[nodiscard]] inline std::string join_problems(const std::vector<std::string>& problems) {
+  std::string out;
+  for (std::size_t i = 0; i < problems.size(); ++i) out += (i ? "; " : "") + problems[i];
+  return out;
+}
+
 class FieldCheck final {
  public:
   explicit FieldCheck(std::string prefix) : prefix_(std::move(prefix)) {}

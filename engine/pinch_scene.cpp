@@ -45,12 +45,6 @@ constexpr int kGroupObject = 1 << 1;
 constexpr int kGroupFinger = 1 << 2;
 constexpr int kMaskNone = 0;
 
-std::string join_problems(const std::vector<std::string>& problems) {
-  std::ostringstream os;
-  for (std::size_t i = 0; i < problems.size(); ++i) os << (i ? "; " : "") << problems[i];
-  return os.str();
-}
-
 /// Rotation of pad frame P in hand frame H (contact_record.h): z_P = closing direction,
 /// y_P = z_H, x_P = y_P x z_P.
 Eigen::Matrix3d R_H_P(int pad) {
