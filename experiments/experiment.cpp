@@ -1,10 +1,10 @@
 #include "experiments/experiment.h"
 
+#include "engine/input_error.h"
 #include "engine/object_check.h"
 #include "engine/prepared_mesh.h"
-
-#include "engine/input_error.h"
 #include "engine/random.h"
+#include "experiments/hand_card.h"
 #include "experiments/number_format.h"
 #include "policies/policy_registry.h"
 
@@ -251,7 +251,9 @@ Experiment::Experiment(ExperimentFile file) : file_(std::move(file)) {
   }
   // Resolve the first trial of every group: every key, type and range is checked up front.
   for (std::uint64_t g = 0; g < file_.group_count(); ++g) {
-    prepare_mesh_of(resolve(g * file_.trials_per_group));
+    const ResolvedTrial r = resolve(g * file_.trials_per_group);
+    prepare_mesh_of(r);
+    prepare_hand_of(r);
   }
   check_draw_supports();
 }
@@ -299,6 +301,20 @@ void Experiment::prepare_mesh_of(const ResolvedTrial& r) {
   mesh_lines_.push_back(line.str());
 }
 
+void Experiment::prepare_hand_of(const ResolvedTrial& r) {
+  if (r.hand_card_file.empty() || hands_.count(r.hand_card_file)) return;
+  LoadedHand loaded = load_hand_card(r.hand_card_file);
+  auto model = std::make_shared<engine::HandModel>();
+  model->card = std::move(loaded.card);
+  model->robot = std::move(loaded.robot);
+  std::ostringstream line;
+  line << "hand " << model->card.name << ": " << model->robot.joints.size() << " joints, "
+       << model->card.fingers.size() << " fingertip sensors, " << std::fixed
+       << std::setprecision(3) << model->robot.total_mass_kg() << " kg";
+  mesh_lines_.push_back(line.str());
+  hands_.emplace(r.hand_card_file, std::move(model));
+}
+
 ResolvedTrial Experiment::resolve(std::uint64_t trial) const { return resolve_at(trial, {}); }
 
 ResolvedTrial Experiment::resolve_at(std::uint64_t trial, const DrawEnd& end) const {
@@ -324,6 +340,24 @@ ResolvedTrial Experiment::resolve_at(std::uint64_t trial, const DrawEnd& end) co
     }
     for (auto& [k, v] : load_flat_toml(path, "object.")) cfg.emplace(k, v);
     cfg.emplace("object.name", ConfigValue{card, path.string()});
+  }
+  // A hand card: the parallel jaw's fills the hand.* keys like an object card; an articulated
+  // hand's is loaded whole (hand_card.h).
+  if (const auto it = cfg.find("hand.card"); it != cfg.end() && it->second.is_text()) {
+    const std::string card = std::get<std::string>(it->second.value);
+    const std::filesystem::path path = hand_card_path(card);
+    if (!std::filesystem::is_regular_file(path)) {
+      throw InputError(it->second.origin + ": hand.card = \"" + card + "\": no card " +
+                       path.string() + " (see `griplab list hands`)");
+    }
+    if (hand_card_kind(path) == "urdf") {
+      r.hand_card_file = path;
+      if (const auto h = hands_.find(path); h != hands_.end()) r.hand_model = h->second;
+    } else {
+      for (auto& [k, v] : load_flat_toml(path, "")) {
+        if (k != "hand.kind" && k != "hand.name") cfg.emplace(k, v);
+      }
+    }
   }
   // A mesh object is named after its file, unless a name comes with it: from the same file
   // or card, or from --set when the mesh came from --set too.
@@ -423,9 +457,31 @@ ResolvedTrial Experiment::resolve_at(std::uint64_t trial, const DrawEnd& end) co
   return r;
 }
 
+namespace {
+
+HandTrialInputs hand_trial_inputs(const ResolvedTrial& r) {
+  HandTrialInputs h;
+  h.scene.world = r.inputs.scene.world;
+  h.scene.object = r.inputs.scene.object;
+  h.scene.hand = r.hand_model;
+  h.scene.object_yaw_rad = r.inputs.scene.object_yaw_rad;
+  h.scene.grasp_height_m = r.inputs.scene.grasp_height_m;
+  h.protocol = r.inputs.protocol;
+  h.sensors = r.inputs.sensors;
+  h.seed = r.inputs.seed;
+  return h;
+}
+
+}  // namespace
+
 TrialRow Experiment::run(std::uint64_t trial) const { return run_traced(trial, {}); }
 
 TrialRow Experiment::run_traced(std::uint64_t trial, const TraceSink& trace) const {
+  return run_traced(trial, trace, {});
+}
+
+TrialRow Experiment::run_traced(std::uint64_t trial, const TraceSink& trace,
+                                const HandTraceSink& hand_trace) const {
   const auto start = std::chrono::steady_clock::now();
   ResolvedTrial r = resolve(trial);
   TrialRow row;
@@ -435,10 +491,15 @@ TrialRow Experiment::run_traced(std::uint64_t trial, const TraceSink& trace) con
   row.object = r.object_name;
   row.policy = r.policy_name;
   row.parameters = r.parameters;
-  auto policy = policies::make_policy(r.policy_name, r.policy_params);
-  auto controller = policies::make_force_controller(r.controller_name, r.controller_params);
   try {
-    row.metrics = run_pinch_trial(r.inputs, *policy, *controller, trace);
+    if (r.hand_model) {
+      row.policy = "precomputed_squeeze";
+      row.metrics = run_hand_trial(hand_trial_inputs(r), hand_trace);
+    } else {
+      auto policy = policies::make_policy(r.policy_name, r.policy_params);
+      auto controller = policies::make_force_controller(r.controller_name, r.controller_params);
+      row.metrics = run_pinch_trial(r.inputs, *policy, *controller, trace);
+    }
   } catch (const InputError& e) {
     row.metrics.invalid_reason = e.what();
   }

@@ -7,7 +7,9 @@
 // Values are resolved in this order, later winning: object card < fixed file values and
 // --set < grid point < random draws.
 
+#include "engine/hand_scene.h"
 #include "experiments/experiment_file.h"
+#include "experiments/hand_trial.h"
 #include "experiments/key_info.h"
 #include "experiments/pinch_trial.h"
 #include "experiments/trial_fields.h"
@@ -34,6 +36,10 @@ struct ResolvedTrial {
   std::string controller_name;
   policies::ParamValues controller_params;
   std::vector<ParameterValue> parameters;  ///< the swept and random values of this trial
+  /// An articulated hand's card file (hand.card of kind "urdf"); empty for the pinch gripper.
+  std::filesystem::path hand_card_file;
+  /// That hand, loaded once per run; null for the pinch gripper.
+  std::shared_ptr<const engine::HandModel> hand_model;
   std::uint64_t group = 0;
 };
 
@@ -54,6 +60,9 @@ class Experiment final : public TrialSource {
 
   /// Runs one trial and streams its time series to `trace`.
   [[nodiscard]] TrialRow run_traced(std::uint64_t trial, const TraceSink& trace) const;
+  /// The same for an articulated hand's trial (the other kind of trial ignores its sink).
+  [[nodiscard]] TrialRow run_traced(std::uint64_t trial, const TraceSink& trace,
+                                    const HandTraceSink& hand_trace) const;
   [[nodiscard]] ResolvedTrial resolve(std::uint64_t trial) const;
   [[nodiscard]] const ExperimentFile& file() const { return file_; }
   /// Every distinct mesh object of the experiment, checked when it was constructed, with a
@@ -73,12 +82,17 @@ class Experiment final : public TrialSource {
   /// Loads, validates and decomposes the trial's mesh object, once per distinct mesh.
   /// Throws InputError.
   void prepare_mesh_of(const ResolvedTrial& r);
+  /// Loads the trial's articulated hand card and robot, once per distinct card. Throws
+  /// InputError.
+  void prepare_hand_of(const ResolvedTrial& r);
 
   ExperimentFile file_;
   std::vector<std::string> mesh_lines_;
   /// Each distinct mesh, loaded and decomposed once (engine/prepared_mesh.h), by key; filled
   /// by the constructor, read-only after it, so trials on any thread share it.
   std::map<std::string, std::shared_ptr<const engine::PreparedMesh>> prepared_;
+  /// Each distinct articulated hand card, loaded once, by card file; like prepared_.
+  std::map<std::filesystem::path, std::shared_ptr<const engine::HandModel>> hands_;
   std::vector<std::string> parameter_keys_;
   std::vector<std::string> swept_keys_;
 };

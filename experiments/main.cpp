@@ -178,6 +178,10 @@ int list(const std::string& what) {
     std::cout << "objects (" << (home / "assets" / "objects").string() << "):\n";
     list_dir(home / "assets" / "objects");
   }
+  if (what.empty() || what == "hands") {
+    std::cout << "hands (" << (home / "assets" / "hands").string() << "), for hand.card:\n";
+    list_dir(home / "assets" / "hands");
+  }
   if (what.empty() || what == "policies") {
     std::cout << "policies:\n";
     for (const auto& p : policies::list_policies()) {
@@ -193,9 +197,9 @@ int list(const std::string& what) {
     }
   }
   if (what == "keys") print_keys();
-  if (!what.empty() && what != "experiments" && what != "objects" && what != "policies" &&
-      what != "keys") {
-    throw InputError("list " + what + ": expected experiments, objects, policies or keys");
+  if (!what.empty() && what != "experiments" && what != "objects" && what != "hands" &&
+      what != "policies" && what != "keys") {
+    throw InputError("list " + what + ": expected experiments, objects, hands, policies or keys");
   }
   return 0;
 }
@@ -254,8 +258,8 @@ Subcommands add_subcommands(CLI::App& app, CliArgs& a) {
   c.merge->add_option("out_dir", a.out_dir, "merged run directory")->required();
   c.merge->add_option("shard_dirs", a.shard_dirs, "shard run directories")->required();
 
-  c.list = app.add_subcommand("list", "list experiments, objects, policies or keys");
-  c.list->add_option("what", a.what, "experiments | objects | policies | keys");
+  c.list = app.add_subcommand("list", "list experiments, objects, hands, policies or keys");
+  c.list->add_option("what", a.what, "experiments | objects | hands | policies | keys");
 
   c.check = app.add_subcommand("check", "validate an experiment file without running it");
   c.check->add_option("file", a.check_file, "experiment file or name")->required();

@@ -4,70 +4,18 @@
 #include "engine/tactile_pad.h"
 #include "experiments/force_window.h"
 #include "experiments/pour_profile.h"
+#include "experiments/slip_tracker.h"
 
 #include <algorithm>
 #include <array>
 #include <chrono>
 #include <cmath>
-#include <numbers>
-#include <optional>
 #include <sstream>
 
 namespace griplab::experiments {
 namespace {
 
-enum class Phase { settle, close, squeeze, lift, hold, done };
-
-const char* phase_name(Phase p) {
-  switch (p) {
-    case Phase::settle: return "settle";
-    case Phase::close: return "close";
-    case Phase::squeeze: return "squeeze";
-    case Phase::lift: return "lift";
-    case Phase::hold: return "hold";
-    case Phase::done: return "done";
-  }
-  return "";
-}
-
-/// Smooth 0 -> 1 over [0, 1] with zero velocity at both ends.
-double cosine_blend(double s) {
-  s = std::clamp(s, 0.0, 1.0);
-  return 0.5 * (1.0 - std::cos(std::numbers::pi * s));
-}
-
-void check_inputs(const TrialInputs& in) {
-  std::vector<std::string> problems = in.protocol.validate(in.scene.world.time_step_s);
-  for (auto& p : in.sensors.validate()) problems.push_back(p);
-  if (problems.empty()) return;
-  std::ostringstream os;
-  for (std::size_t i = 0; i < problems.size(); ++i) os << (i ? "; " : "") << problems[i];
-  throw InputError(os.str());
-}
-
-/// The object's largest displacement in the hand frame since the lift started and since the
-/// hold started [m].
-class SlipTracker final {
- public:
-  void update(Phase phase, const Eigen::Vector3d& p_H) {
-    if (phase == Phase::lift || phase == Phase::hold) {
-      if (!p_lift_H_) p_lift_H_ = p_H;
-      since_lift_m_ = std::max(since_lift_m_, (p_H - *p_lift_H_).norm());
-    }
-    if (phase == Phase::hold) {
-      if (!p_hold_H_) p_hold_H_ = p_H;
-      since_hold_m_ = std::max(since_hold_m_, (p_H - *p_hold_H_).norm());
-    }
-  }
-  [[nodiscard]] double since_lift_m() const { return since_lift_m_; }
-  [[nodiscard]] double since_hold_m() const { return since_hold_m_; }
-
- private:
-  std::optional<Eigen::Vector3d> p_lift_H_;
-  std::optional<Eigen::Vector3d> p_hold_H_;
-  double since_lift_m_ = 0.0;
-  double since_hold_m_ = 0.0;
-};
+using Phase = LiftPhase;
 
 /// The pinch-lift protocol (trial_protocol.h) run on one PinchScene: the phase machine, the
 /// policy and force loop, the arm and finger commands, and the metrics.
@@ -166,31 +114,18 @@ engine::TrialMetrics PinchLift::run(TrialTiming* timing) {
 
 void PinchLift::advance_phase() {
   const double in_phase_s = scene_.time_s() - phase_start_s_;
-  switch (phase_) {
-    case Phase::settle:
-      if (in_phase_s >= pr_.settle_s) enter(Phase::close);
-      break;
-    case Phase::close:
-      if (ideal_pad_[0].normal_N > pr_.contact_threshold_N &&
-          ideal_pad_[1].normal_N > pr_.contact_threshold_N) {
-        // The force loop takes over from the closing motor's force limit.
-        controller_.start(desired_grip_N_);
-        enter(Phase::squeeze);
-      } else if (in_phase_s >= pr_.close_timeout_s) {
-        m_.invalid_reason = "the fingers did not reach the object within protocol.close_timeout_s";
-        enter(Phase::done);
-      }
-      break;
-    case Phase::squeeze:
-      if (in_phase_s >= pr_.squeeze_s) enter(Phase::lift);
-      break;
-    case Phase::lift:
-      if (in_phase_s >= pr_.lift_s) enter(Phase::hold);
-      break;
-    case Phase::hold:
-      if (in_phase_s >= pr_.hold_s) enter(Phase::done);
-      break;
-    case Phase::done: break;
+  if (phase_ != Phase::close) {
+    if (const Phase next = next_timed_phase(phase_, in_phase_s, pr_); next != phase_) enter(next);
+    return;
+  }
+  if (ideal_pad_[0].normal_N > pr_.contact_threshold_N &&
+      ideal_pad_[1].normal_N > pr_.contact_threshold_N) {
+    // The force loop takes over from the closing motor's force limit.
+    controller_.start(desired_grip_N_);
+    enter(Phase::squeeze);
+  } else if (in_phase_s >= pr_.close_timeout_s) {
+    m_.invalid_reason = "the fingers did not reach the object within protocol.close_timeout_s";
+    enter(Phase::done);
   }
 }
 
@@ -213,10 +148,7 @@ void PinchLift::command(double in_phase_s) {
     scene_.set_object_mass(in_.scene.object.mass_kg + pour_.poured_kg(in_phase_s));
   }
   Eigen::Isometry3d T_W_H = T_W_H0_;
-  double lift_m = 0.0;
-  if (phase_ == Phase::lift) lift_m = pr_.lift_height_m * cosine_blend(in_phase_s / pr_.lift_s);
-  if (phase_ == Phase::hold) lift_m = pr_.lift_height_m;
-  T_W_H.translation().z() += lift_m;
+  T_W_H.translation().z() += lift_offset_m(phase_, in_phase_s, pr_);
   scene_.set_hand_target(T_W_H);
   engine::FingerCommand cmd;
   switch (phase_) {
@@ -244,7 +176,7 @@ bool PinchLift::measure_after_step(long k) {
   m_.peak_grip_N = std::max(m_.peak_grip_N, 0.5 * (mean_N[0] + mean_N[1]));
   m_.peak_contact_N = std::max({m_.peak_contact_N, mean_N[0], mean_N[1]});
   const Eigen::Vector3d p_H = scene_.hand_pose_W().inverse() * scene_.object_state().T_W_B.translation();
-  slip_.update(phase_, p_H);
+  slip_.update(phase_ == Phase::lift || phase_ == Phase::hold, phase_ == Phase::hold, p_H);
   return true;
 }
 
@@ -292,7 +224,7 @@ void PinchLift::finish() {
 engine::TrialMetrics run_pinch_trial(const TrialInputs& in, policies::GripPolicy& policy,
                                      policies::GripForceController& controller,
                                      const TraceSink& trace, TrialTiming* timing) {
-  check_inputs(in);
+  require_valid(in.protocol, in.sensors, in.scene.world.time_step_s);
   PinchLift trial(in, policy, controller, trace);
   return trial.run(timing);
 }

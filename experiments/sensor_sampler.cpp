@@ -1,5 +1,8 @@
 #include "experiments/sensor_sampler.h"
 
+#include "engine/field_check.h"
+#include "engine/input_error.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -10,6 +13,12 @@ std::vector<std::string> SensorSuite::validate() const {
   for (auto& p : wrist_torque.validate("sensors.wrist_torque")) problems.push_back(p);
   for (auto& p : tactile.validate("sensors.tactile")) problems.push_back(p);
   return problems;
+}
+
+void require_valid(const TrialProtocol& protocol, const SensorSuite& sensors, double dt_s) {
+  std::vector<std::string> problems = protocol.validate(dt_s);
+  for (auto& p : sensors.validate()) problems.push_back(p);
+  if (!problems.empty()) throw InputError(engine::join_problems(problems));
 }
 
 long steps_per_sample(double rate_Hz, double dt_s) {

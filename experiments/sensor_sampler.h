@@ -11,6 +11,7 @@
 #include "engine/sensor_spec.h"
 #include "engine/tactile_pad.h"
 #include "engine/wrist_load_cell.h"
+#include "experiments/trial_protocol.h"
 #include "policies/observation.h"
 
 #include <cstdint>
@@ -26,6 +27,10 @@ struct SensorSuite {
 
   [[nodiscard]] std::vector<std::string> validate() const;
 };
+
+/// Throws InputError listing every bad field of `protocol` (at the world's step `dt_s`) and
+/// of `sensors`.
+void require_valid(const TrialProtocol& protocol, const SensorSuite& sensors, double dt_s);
 
 /// Steps per sample of a channel at `rate_Hz`, at least one.
 [[nodiscard]] long steps_per_sample(double rate_Hz, double dt_s);

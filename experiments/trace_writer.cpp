@@ -23,12 +23,96 @@ void check_trace_trial(const Experiment& experiment, std::uint64_t trial) {
                    std::to_string(experiment.trial_count() - 1) + ")");
 }
 
-TrialRow write_trace_csv(const Experiment& experiment, std::uint64_t trial,
-                         const std::filesystem::path& file) {
-  check_trace_trial(experiment, trial);
+namespace {
+
+void create_trace_directory(const std::filesystem::path& file) {
   std::error_code ec;
   std::filesystem::create_directories(file.parent_path(), ec);
   if (ec) throw InputError(file.parent_path().string() + ": cannot write the trace directory");
+}
+
+/// One line of comma-separated numbers, built without allocating once it has grown.
+class CsvLine final {
+ public:
+  void start(double t_s, const char* phase) {
+    text_.clear();
+    append_number(text_, t_s);
+    text_ += ',';
+    text_ += phase;
+  }
+  void field(double x) {
+    text_ += ',';
+    append_number(text_, x);
+  }
+  [[nodiscard]] const std::string& end() {
+    text_ += '\n';
+    return text_;
+  }
+
+ private:
+  std::string text_;
+};
+
+}  // namespace
+
+std::vector<std::string> hand_trace_columns(const engine::HandModel& hand) {
+  std::vector<std::string> c = {"t_s", "phase", "wrist_fx_N", "wrist_fy_N", "wrist_fz_N",
+                                "wrist_tx_Nm", "wrist_ty_Nm", "wrist_tz_Nm"};
+  for (const engine::FingerSpec& f : hand.card.fingers) {
+    for (const char* q : {"_normal_N", "_shear_x_N", "_shear_y_N", "_ideal_normal_N"}) {
+      c.push_back(f.name + q);
+    }
+  }
+  for (const engine::JointDescription& j : hand.robot.joints) {
+    if (j.moves()) c.push_back("q" + j.name + "_rad");
+  }
+  for (const engine::JointDescription& j : hand.robot.joints) {
+    if (j.moves()) c.push_back("tau" + j.name + "_Nm");
+  }
+  for (const char* x : {"object_x_m", "object_y_m", "object_z_m", "hand_z_m", "slip_mm"}) {
+    c.emplace_back(x);
+  }
+  return c;
+}
+
+TrialRow write_hand_trace_csv(const Experiment& experiment, std::uint64_t trial,
+                              const engine::HandModel& hand, const std::filesystem::path& file) {
+  create_trace_directory(file);
+  AtomicFile out(file);
+  const std::vector<std::string> columns = hand_trace_columns(hand);
+  std::string header;
+  for (const std::string& c : columns) header += (header.empty() ? "" : ",") + c;
+  out.stream() << header << '\n';
+  CsvLine line;
+  const auto write = [&](const HandTraceSample& s) {
+    line.start(s.t_s, s.phase);
+    for (int i = 0; i < 3; ++i) line.field(s.wrist.f_S[i]);
+    for (int i = 0; i < 3; ++i) line.field(s.wrist.tau_S[i]);
+    for (std::size_t f = 0; f < s.tactile.size(); ++f) {
+      line.field(s.tactile[f].normal_N);
+      line.field(s.tactile[f].shear_P.x());
+      line.field(s.tactile[f].shear_P.y());
+      line.field(s.ideal_normal_N[f]);
+    }
+    for (Eigen::Index j = 0; j < s.q.size(); ++j) line.field(s.q[j]);
+    for (Eigen::Index j = 0; j < s.servo_effort.size(); ++j) line.field(s.servo_effort[j]);
+    for (int i = 0; i < 3; ++i) line.field(s.object_p_W[i]);
+    line.field(s.hand_p_W.z());
+    line.field(s.slip_mm);
+    out.stream() << line.end();
+  };
+  TrialRow row = experiment.run_traced(trial, {}, write);
+  out.commit();
+  return row;
+}
+
+TrialRow write_trace_csv(const Experiment& experiment, std::uint64_t trial,
+                         const std::filesystem::path& file) {
+  check_trace_trial(experiment, trial);
+  if (const auto hand = experiment.resolve(trial).hand_model) {
+    return write_hand_trace_csv(experiment, trial, *hand, file);
+  }
+  create_trace_directory(file);
   AtomicFile out(file);
   std::string line;
   for (std::size_t i = 0; i < kTraceColumns.size(); ++i) {
@@ -36,36 +120,46 @@ TrialRow write_trace_csv(const Experiment& experiment, std::uint64_t trial,
     line += kTraceColumns[i];
   }
   out.stream() << line << '\n';
-  const auto field = [&](double x) {
-    line += ',';
-    append_number(line, x);
-  };
+  CsvLine csv;
   TrialRow row = experiment.run_traced(trial, [&](const TraceSample& s) {
-    line.clear();
-    append_number(line, s.t_s);
-    line += ',';
-    line += s.phase;
-    for (int i = 0; i < 3; ++i) field(s.wrist_f_S[i]);
-    for (int i = 0; i < 3; ++i) field(s.wrist_tau_S[i]);
-    field(s.load_N);
-    field(s.desired_grip_N);
-    field(s.actuator_N);
+    csv.start(s.t_s, s.phase);
+    for (int i = 0; i < 3; ++i) csv.field(s.wrist_f_S[i]);
+    for (int i = 0; i < 3; ++i) csv.field(s.wrist_tau_S[i]);
+    csv.field(s.load_N);
+    csv.field(s.desired_grip_N);
+    csv.field(s.actuator_N);
     for (int p = 0; p < 2; ++p) {
-      field(s.pad_normal_N[p]);
-      field(s.pad_shear_P[p].x());
-      field(s.pad_shear_P[p].y());
+      csv.field(s.pad_normal_N[p]);
+      csv.field(s.pad_shear_P[p].x());
+      csv.field(s.pad_shear_P[p].y());
     }
-    field(s.ideal_pad_normal_N[0]);
-    field(s.ideal_pad_normal_N[1]);
-    for (int i = 0; i < 3; ++i) field(s.object_p_W[i]);
-    field(s.hand_p_W.z());
-    field(s.slip_mm);
-    line += '\n';
-    out.stream() << line;
+    csv.field(s.ideal_pad_normal_N[0]);
+    csv.field(s.ideal_pad_normal_N[1]);
+    for (int i = 0; i < 3; ++i) csv.field(s.object_p_W[i]);
+    csv.field(s.hand_p_W.z());
+    csv.field(s.slip_mm);
+    out.stream() << csv.end();
   });
   out.commit();
   return row;
 }
+
+namespace {
+
+/// Each fingertip's measured normal force against time.
+std::string hand_trace_plot(const engine::HandModel& hand) {
+  const std::vector<std::string> columns = hand_trace_columns(hand);
+  std::string plot = "plot ";
+  for (const engine::FingerSpec& f : hand.card.fingers) {
+    const auto it = std::find(columns.begin(), columns.end(), f.name + "_normal_N");
+    plot += std::string(plot.size() > 5 ? ", \\\n     " : "") + "'trace.csv' using 1:" +
+            std::to_string(it - columns.begin() + 1) + " with lines lw 2 title '" + f.name +
+            " normal (measured)'";
+  }
+  return plot + "\n";
+}
+
+}  // namespace
 
 TraceResult write_trace(const Experiment& experiment, std::uint64_t trial,
                         const std::filesystem::path& dir) {
@@ -78,7 +172,8 @@ TraceResult write_trace(const Experiment& experiment, std::uint64_t trial,
   };
   const std::string title = experiment.name() + " trial " + std::to_string(trial) + ": " +
                             std::string(engine::to_string(r.row.outcome));
-  const std::string plot =
+  const auto hand = experiment.resolve(trial).hand_model;
+  const std::string plot = hand ? hand_trace_plot(*hand) :
       "plot 'trace.csv' " + using_column("load_N") +
       " with lines lw 2 title 'wrist load F_L', \\\n     '' " + using_column("desired_grip_N") +
       " with lines lw 2 title 'desired grip F_GP', \\\n     '' " + using_column("pad0_normal_N") +

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace griplab::experiments {
 
@@ -28,6 +29,12 @@ inline constexpr std::array<std::string_view, 24> kTraceColumns = {
 /// The 1-based position of column `name` in kTraceColumns, as gnuplot's `using` counts.
 /// Throws std::logic_error for a name that is not a column (a programming error).
 [[nodiscard]] int trace_column(std::string_view name);
+
+/// The columns of an articulated hand's trace CSV: time, phase, the tared wrist wrench, per
+/// finger (card order) the measured normal and shear in its sensor frame and the ideal
+/// normal, each joint's position and servo torque, the object's position and the palm's
+/// height, and the slip.
+[[nodiscard]] std::vector<std::string> hand_trace_columns(const engine::HandModel& hand);
 
 /// Throws InputError ("--trial I: the experiment has N trials ...") unless
 /// trial < experiment.trial_count().

@@ -49,6 +49,7 @@ struct TrialSettings {
   SensorSuite sensors;
   GripSettings grip;
   std::string object_card;   ///< name of the object card the object came from, if any
+  std::string hand_card;     ///< name of the hand card, if any
   std::string policy = "open_loop";
   std::string force_controller = "ideal";
 };
@@ -73,6 +74,7 @@ void visit_trial_fields(V& v, TrialSettings& t) {
   v("world.sliding_speed_m_s", w.sliding_speed_m_s, {"m/s", "> 0", "a contact sliding faster than this uses the kinetic coefficient"});
 
   engine::HandSpec& h = t.scene.hand;
+  v("hand.card", t.hand_card, {"", "a card in assets/hands", "hand card: pinch_gripper (the parallel jaw of the hand.* keys) or an articulated hand (leap_hand)"});
   v("hand.palm_mass_kg", h.palm_mass_kg, {"kg", "> 0", "mass of the gripper's palm"});
   v("hand.finger_mass_kg", h.finger_mass_kg, {"kg", "> 0", "mass of each finger"});
   v("hand.finger_length_m", h.finger_length_m, {"m", "> 0", "palm underside to pad centre"});
@@ -134,6 +136,8 @@ void visit_trial_fields(V& v, TrialSettings& t) {
   v("protocol.lift_height_m", p.lift_height_m, {"m", ">= 0", "height the wrist rises on a cosine profile"});
   v("protocol.lift_s", p.lift_s, {"s", "> 0", "duration of the lift"});
   v("protocol.hold_s", p.hold_s, {"s", ">= 0", "duration of the hold after the lift (slip is judged here)"});
+  v("protocol.squeeze_rate_per_s", p.squeeze_rate_per_s, {"1/s", "(0, 100]", "articulated hands: rate of each finger's squeeze step along delta_q_grasp until contact"});
+  v("protocol.squeeze_extra", p.squeeze_extra, {"1", "[0, 2]", "articulated hands: pre-computed squeeze depth past first contact, in delta_q_grasp steps"});
   v("protocol.pour_mass_kg", p.pour_mass_kg, {"kg", ">= 0", "mass poured into the object during the hold; 0 = none"});
   v("protocol.pour_start_s", p.pour_start_s, {"s", ">= 0", "start of the pour, from the start of the hold"});
   v("protocol.pour_s", p.pour_s, {"s", "> 0", "duration of the pour"});

@@ -17,6 +17,10 @@ std::vector<std::string> TrialProtocol::validate(double time_step_s) const {
   c.non_negative("lift_height_m", lift_height_m);
   c.positive("lift_s", lift_s);
   c.non_negative("hold_s", hold_s);
+  c.require(squeeze_rate_per_s > 0.0 && squeeze_rate_per_s <= 100.0, "squeeze_rate_per_s",
+            squeeze_rate_per_s, "must be in (0, 100]");
+  c.require(squeeze_extra >= 0.0 && squeeze_extra <= 2.0, "squeeze_extra", squeeze_extra,
+            "must be in [0, 2]");
   c.non_negative("pour_mass_kg", pour_mass_kg);
   c.non_negative("pour_start_s", pour_start_s);
   c.positive("pour_s", pour_s);
@@ -42,6 +46,36 @@ std::vector<std::string> TrialProtocol::validate(double time_step_s) const {
                        " (raise it to run longer trials)");
   }
   return problems;
+}
+
+const char* phase_name(LiftPhase phase) {
+  switch (phase) {
+    case LiftPhase::settle: return "settle";
+    case LiftPhase::close: return "close";
+    case LiftPhase::squeeze: return "squeeze";
+    case LiftPhase::lift: return "lift";
+    case LiftPhase::hold: return "hold";
+    case LiftPhase::done: return "done";
+  }
+  return "";
+}
+
+LiftPhase next_timed_phase(LiftPhase phase, double in_phase_s, const TrialProtocol& p) {
+  switch (phase) {
+    case LiftPhase::settle: return in_phase_s >= p.settle_s ? LiftPhase::close : phase;
+    case LiftPhase::squeeze: return in_phase_s >= p.squeeze_s ? LiftPhase::lift : phase;
+    case LiftPhase::lift: return in_phase_s >= p.lift_s ? LiftPhase::hold : phase;
+    case LiftPhase::hold: return in_phase_s >= p.hold_s ? LiftPhase::done : phase;
+    case LiftPhase::close:
+    case LiftPhase::done: return phase;
+  }
+  return phase;
+}
+
+double lift_offset_m(LiftPhase phase, double in_phase_s, const TrialProtocol& p) {
+  if (phase == LiftPhase::lift) return p.lift_height_m * cosine_blend(in_phase_s / p.lift_s);
+  if (phase == LiftPhase::hold) return p.lift_height_m;
+  return 0.0;
 }
 
 }  // namespace griplab::experiments

@@ -14,6 +14,9 @@
 // (pi^2 / 2) lift_height_m / lift_s^2 (0.062 m/s^2 with the defaults, 0.6 % of g), so a
 // grip that is 2 % above the Coulomb minimum also holds during the lift.
 
+#include <algorithm>
+#include <cmath>
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -36,6 +39,12 @@ struct TrialProtocol {
   double pour_s = 1.0;
   double pour_rate_variation = 0.3;
   int pour_segments = 8;
+  /// Articulated hands (hand_trial.h): the squeeze along the card's delta_q_grasp advances
+  /// each finger's step s by this rate until its fingertip sensor reads contact [1/s]; then
+  /// the pre-computed squeeze (the baseline of TacDexGrasp [10]) adds `squeeze_extra` to every
+  /// touching finger's s over `squeeze_s`, a depth fixed before any benchmark runs.
+  double squeeze_rate_per_s = 0.5;
+  double squeeze_extra = 0.05;
   double trace_rate_Hz = 200.0;       ///< sample rate of `griplab trace` time series
   /// Bound on one trial's simulated time, settle + close_timeout + squeeze + lift + hold [s]:
   /// a longer protocol is refused, so that no file can make a trial run for days.
@@ -50,5 +59,26 @@ struct TrialProtocol {
   /// Every bad field; `time_step_s` is the world's step, for the step bound.
   [[nodiscard]] std::vector<std::string> validate(double time_step_s) const;
 };
+
+/// The phases of a lift trial, in order (the header comment).
+enum class LiftPhase { settle, close, squeeze, lift, hold, done };
+
+[[nodiscard]] const char* phase_name(LiftPhase phase);
+
+/// The phase after `phase` once `in_phase_s` of it have passed, for the timed phases (settle,
+/// squeeze, lift, hold); `close` and `done` are returned unchanged: when the fingers have
+/// closed is the protocol's to decide.
+[[nodiscard]] LiftPhase next_timed_phase(LiftPhase phase, double in_phase_s,
+                                         const TrialProtocol& protocol);
+
+/// Height of the hand above its start, `in_phase_s` into `phase` [m]: a cosine profile of
+/// lift_height_m over lift_s, then held.
+[[nodiscard]] double lift_offset_m(LiftPhase phase, double in_phase_s, const TrialProtocol& protocol);
+
+/// Smooth 0 -> 1 over [0, 1] with zero velocity at both ends (the lift and squeeze profiles).
+[[nodiscard]] inline double cosine_blend(double s) {
+  s = std::clamp(s, 0.0, 1.0);
+  return 0.5 * (1.0 - std::cos(std::numbers::pi * s));
+}
 
 }  // namespace griplab::experiments

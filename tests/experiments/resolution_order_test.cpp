@@ -12,11 +12,7 @@
 namespace griplab::experiments {
 namespace {
 
-std::filesystem::path write(const test::TempDir& dir, const std::string& text) {
-  const auto path = dir.path() / "e.toml";
-  std::ofstream(path) << text;
-  return path;
-}
+using test::write_experiment_file;
 
 constexpr const char* kBase = R"([experiment]
 trials_per_group = 4
@@ -33,7 +29,7 @@ name = "open_loop"
 
 TEST(Resolution, CardThenFileThenGrid) {
   const test::TempDir dir;
-  const Experiment e(load_experiment(write(dir, kBase), {}));
+  const Experiment e(load_experiment(write_experiment_file(dir, kBase), {}));
   ASSERT_EQ(e.file().group_count(), 6u);  // 3 masses x 2 grips
   ASSERT_EQ(e.trial_count(), 24u);
   // Group g = trial / 4; the last axis (policy.grip_N) varies fastest.
@@ -49,7 +45,7 @@ TEST(Resolution, CardThenFileThenGrid) {
 
 TEST(Resolution, SetFixesASweptKeyAndOverridesTheFile) {
   const test::TempDir dir;
-  const Experiment e(load_experiment(write(dir, kBase), {"object.mass_kg=0.25", "object.mu=0.9"}));
+  const Experiment e(load_experiment(write_experiment_file(dir, kBase), {"object.mass_kg=0.25", "object.mu=0.9"}));
   EXPECT_EQ(e.file().group_count(), 2u);
   EXPECT_DOUBLE_EQ(e.resolve(0).inputs.scene.object.mass_kg, 0.25);
   EXPECT_DOUBLE_EQ(e.resolve(0).inputs.scene.object.mu, 0.9);
@@ -61,7 +57,7 @@ TEST(Resolution, RandomDrawWinsOverTheGridAndStaysInItsSupport) {
 "object.mass_kg" = { relative = 0.05 }
 "object.mu" = { uniform = [0.4, 0.6] }
 )";
-  const Experiment e(load_experiment(write(dir, text), {}));
+  const Experiment e(load_experiment(write_experiment_file(dir, text), {}));
   for (std::uint64_t t = 0; t < e.trial_count(); ++t) {
     const ResolvedTrial r = e.resolve(t);
     const double grid_mass = 0.1 * (1 + static_cast<double>(r.group / 2));

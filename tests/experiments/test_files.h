@@ -38,4 +38,11 @@ inline std::string read_file(const std::filesystem::path& file) {
   return text.str();
 }
 
+/// Writes `text` as `dir`/e.toml and returns its path.
+inline std::filesystem::path write_experiment_file(const TempDir& dir, const std::string& text) {
+  const auto path = dir.path() / "e.toml";
+  std::ofstream(path) << text;
+  return path;
+}
+
 }  // namespace griplab::experiments::test

@@ -1,0 +1,268 @@
+#include "engine/hand_scene.h"
+
+#include "engine/bullet_object_shape.h"
+#include "engine/field_check.h"
+#include "engine/input_error.h"
+#include "engine/robot/bullet_convert.h"
+#include "engine/robot/multibody_world_internal.h"
+#include "engine/table_placement.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace griplab::engine {
+namespace {
+
+/// Rotation taking unit `u` to unit `u_target` and, within that, `v` as close as possible to
+/// `v_target` (both bases completed by cross products).
+Eigen::Matrix3d align(const Eigen::Vector3d& u, const Eigen::Vector3d& v,
+                      const Eigen::Vector3d& u_target, const Eigen::Vector3d& v_target) {
+  const auto frame = [](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+    Eigen::Matrix3d F;
+    F.col(0) = a.normalized();
+    F.col(1) = (b - b.dot(F.col(0)) * F.col(0)).normalized();
+    F.col(2) = F.col(0).cross(F.col(1));
+    return F;
+  };
+  return frame(u_target, v_target) * frame(u, v).transpose();
+}
+
+}  // namespace
+
+std::vector<std::string> HandSceneSpec::validate() const {
+  std::vector<std::string> problems = world.validate();
+  for (auto& p : object.validate()) problems.push_back(p);
+  if (!hand) problems.emplace_back("hand.card: no articulated hand given");
+  FieldCheck scene("scene");
+  scene.require(std::isfinite(object_yaw_rad), "object_yaw_rad", object_yaw_rad, "must be finite");
+  scene.require(grasp_height_m == -1.0 || grasp_height_m > 0.0, "grasp_height_m", grasp_height_m,
+                "must be -1 (the centre of mass) or > 0");
+  for (auto& p : std::move(scene).problems()) problems.push_back(p);
+  return problems;
+}
+
+struct HandScene::Impl {
+  HandSceneSpec spec;
+  BulletObjectShape object_shape;  // outlives the world that holds its body
+  MultibodyWorld world;
+  std::unique_ptr<ArticulatedHand> hand;
+  BodyId object;
+  btRigidBody* object_body = nullptr;
+  Eigen::Vector3d object_base_inertia = Eigen::Vector3d::Ones();
+  Eigen::Vector3d pending_force_W = Eigen::Vector3d::Zero();
+  Eigen::Isometry3d initial_T_W_B = Eigen::Isometry3d::Identity();
+  std::vector<int> tip_links;
+  std::vector<int> card_to_hand;  ///< hand joint index of each card posture entry
+  mutable std::vector<BodyContact> scratch;
+
+  explicit Impl(const HandSceneSpec& s) : spec(s), world(s.world) {
+    build_object();
+    build_hand();
+  }
+
+  void build_object() {
+    const ObjectSpec& o = spec.object;
+    object_shape = build_object_shape(o, spec.world.contact_margin_m);
+    const TablePlacement placed = place_on_table(object_shape, spec.object_yaw_rad);
+    MultibodyWorld::Impl& w = world.internals();
+    object_base_inertia = object_shape.principal_inertia_kgm2;
+    btRigidBody::btRigidBodyConstructionInfo info(o.mass_kg, nullptr, object_shape.compound.get(),
+                                                  bt::to_bt(object_base_inertia));
+    info.m_startWorldTransform = bt::to_bt(placed.T_W_B);
+    w.rigid_bodies.push_back(std::make_unique<btRigidBody>(info));
+    object_body = w.rigid_bodies.back().get();
+    object_body->setActivationState(DISABLE_DEACTIVATION);
+    object_body->setRestitution(o.restitution);
+    w.world->addRigidBody(object_body);
+    object = w.register_body(object_body);
+    world.set_pair_friction(object, world.table(), o.mu_table);
+  }
+
+  /// The palm pose of the top pre-grasp (header comment), from the pre-grasp posture's pads.
+  Eigen::Isometry3d pregrasp_T_W_B(const ArticulatedHand& h) const {
+    const HandCardSpec& c = spec.hand->card;
+    Eigen::Vector3d thumb_B = Eigen::Vector3d::Zero();
+    Eigen::Vector3d others_B = Eigen::Vector3d::Zero();
+    int others = 0;
+    const Eigen::Isometry3d T_B_W = h.base_pose_W().inverse();
+    for (std::size_t f = 0; f < c.fingers.size(); ++f) {
+      const Eigen::Vector3d p_B =
+          T_B_W * (h.link_pose_W(tip_links[f]) * c.fingers[f].T_L_T).translation();
+      if (c.fingers[f].name == "thumb") {
+        thumb_B = p_B;
+      } else {
+        others_B += p_B;
+        ++others;
+      }
+    }
+    others_B /= std::max(others, 1);
+    const Eigen::Vector3d centre_B = 0.5 * (thumb_B + others_B);
+    const Eigen::Vector3d axis_B = others_B - thumb_B;
+
+    const TablePlacement placed = place_on_table(object_shape, spec.object_yaw_rad);
+    const Eigen::Vector3d extent = placed.hi_W - placed.lo_W;
+    const Eigen::Vector3d short_W = extent.x() <= extent.y() ? Eigen::Vector3d::UnitX()
+                                                             : Eigen::Vector3d::UnitY();
+    const double com_z = placed.T_W_B.translation().z();
+    const double height = spec.grasp_height_m > 0.0 ? spec.grasp_height_m
+                                                    : std::max(com_z, kMinGraspHeight_m);
+    Eigen::Isometry3d T_W_B = Eigen::Isometry3d::Identity();
+    T_W_B.linear() = align(axis_B, Eigen::Vector3d::UnitZ(), short_W, Eigen::Vector3d::UnitZ());
+    const Eigen::Vector3d centre_W(placed.T_W_B.translation().x(), placed.T_W_B.translation().y(),
+                                   height);
+    T_W_B.translation() = centre_W - T_W_B.linear() * centre_B;
+    return T_W_B;
+  }
+
+  void build_hand() {
+    const HandModel& m = *spec.hand;
+    HandSettings s;
+    s.T_B_S = m.card.T_B_S;
+    s.gains = {m.card.servo_kp_Nm_per_rad, m.card.servo_kd_Nm_s_per_rad};
+    s.no_collision_pairs = m.card.self_collision_exclude;
+    s.link_mu = kHandTableMu;
+    hand = std::make_unique<ArticulatedHand>(world, m.robot, s);
+    for (const FingerSpec& f : m.card.fingers) tip_links.push_back(hand->link_index(f.tip_link));
+    for (const std::string& j : m.card.posture_joints) card_to_hand.push_back(hand->joint_index(j));
+    const Eigen::VectorXd q_pre = to_hand_order(m.card.pre_grasp_posture_rad);
+    hand->reset_joint_positions(q_pre);
+    initial_T_W_B = pregrasp_T_W_B(*hand);
+    // Rebuilt at the pre-grasp pose (the arm holds the wrist where it starts).
+    hand.reset();
+    s.T_W_B = initial_T_W_B;
+    s.q0 = q_pre;
+    hand = std::make_unique<ArticulatedHand>(world, m.robot, s);
+    hand->set_flange_target(initial_T_W_B * m.card.T_B_S);
+    for (int link = 0; link < hand->num_links(); ++link) {
+      world.set_pair_friction(hand->link_body(link), object, spec.object.mu);
+    }
+  }
+
+  Eigen::VectorXd to_hand_order(const Eigen::VectorXd& card_q) const {
+    Eigen::VectorXd q = Eigen::VectorXd::Zero(hand->num_joints());
+    for (std::size_t i = 0; i < card_to_hand.size(); ++i) {
+      q[card_to_hand[i]] = card_q[static_cast<Eigen::Index>(i)];
+    }
+    return q;
+  }
+
+  void check_finger(int sensor) const {
+    if (sensor < 0 || sensor >= static_cast<int>(tip_links.size())) {
+      throw std::invalid_argument("HandScene: no tactile sensor " + std::to_string(sensor));
+    }
+  }
+};
+
+HandScene::HandScene(const HandSceneSpec& spec) {
+  const std::vector<std::string> problems = spec.validate();
+  if (!problems.empty()) {
+    throw InputError(join_problems(problems));
+  }
+  impl_ = std::make_unique<Impl>(spec);
+}
+
+HandScene::~HandScene() = default;
+
+void HandScene::step() {
+  Impl& s = *impl_;
+  if (!s.pending_force_W.isZero()) {
+    s.object_body->applyCentralForce(bt::to_bt(s.pending_force_W));
+    s.pending_force_W.setZero();
+  }
+  s.world.step();
+}
+
+double HandScene::time_s() const { return impl_->world.time_s(); }
+double HandScene::time_step_s() const { return impl_->world.time_step_s(); }
+
+void HandScene::set_hand_target(const Eigen::Isometry3d& T_W_H) {
+  impl_->hand->set_flange_target(T_W_H * impl_->spec.hand->card.T_B_S);
+}
+
+Eigen::Isometry3d HandScene::initial_hand_pose_W() const { return impl_->initial_T_W_B; }
+Eigen::Isometry3d HandScene::hand_pose_W() const { return impl_->hand->base_pose_W(); }
+int HandScene::tactile_sensor_count() const { return static_cast<int>(impl_->tip_links.size()); }
+
+void HandScene::tactile_contacts(int sensor, std::vector<TactileContact>& out) const {
+  const Impl& s = *impl_;
+  s.check_finger(sensor);
+  out.clear();
+  s.hand->link_contacts(s.tip_links[static_cast<std::size_t>(sensor)], s.scratch);
+  const Eigen::Isometry3d T_T_W = tactile_pose_W(sensor).inverse();
+  for (const BodyContact& c : s.scratch) {
+    if (!(c.other == s.object) || !(c.normal_N > 0.0)) continue;
+    TactileContact t;
+    t.p_P = T_T_W * c.p_W;
+    t.f_P = T_T_W.linear() * c.f_W();
+    out.push_back(t);
+  }
+}
+
+Eigen::Isometry3d HandScene::tactile_pose_W(int sensor) const {
+  const Impl& s = *impl_;
+  s.check_finger(sensor);
+  const auto f = static_cast<std::size_t>(sensor);
+  return s.hand->link_pose_W(s.tip_links[f]) * s.spec.hand->card.fingers[f].T_L_T;
+}
+
+Wrench HandScene::wrist_wrench() const { return impl_->hand->wrist_wrench(); }
+
+BodyState HandScene::object_state() const {
+  const btRigidBody* b = impl_->object_body;
+  BodyState st;
+  st.T_W_B = bt::to_eigen(b->getWorldTransform());
+  st.v_W = bt::to_eigen(b->getLinearVelocity());
+  st.w_W = bt::to_eigen(b->getAngularVelocity());
+  return st;
+}
+
+void HandScene::set_object_mass(double mass_kg) {
+  Impl& s = *impl_;
+  const double scale = mass_kg / s.spec.object.mass_kg;
+  s.object_body->setMassProps(mass_kg, bt::to_bt(Eigen::Vector3d(scale * s.object_base_inertia)));
+}
+
+void HandScene::apply_object_force(const Eigen::Vector3d& f_W) { impl_->pending_force_W += f_W; }
+
+double HandScene::table_normal_force_N() const {
+  const Impl& s = *impl_;
+  s.world.contacts(s.object, s.scratch);
+  double total = 0.0;
+  for (const BodyContact& c : s.scratch) {
+    if (c.other == s.world.table()) total += c.normal_N;
+  }
+  return total;
+}
+
+std::string HandScene::failure() const {
+  const Impl& s = *impl_;
+  const double limit = s.spec.world.max_speed_m_s;
+  const BodyState o = object_state();
+  std::ostringstream why;
+  if (!o.T_W_B.translation().allFinite() || !o.v_W.allFinite()) {
+    why << "the object's state is not finite";
+  } else if (o.v_W.norm() > limit) {
+    why << "the object moves at " << o.v_W.norm() << " m/s > world.max_speed_m_s";
+  } else if (o.T_W_B.translation().z() < -0.05) {
+    why << "the object fell through the table";
+  } else {
+    const JointReadings j = s.hand->joints();
+    if (!j.q.allFinite() || !j.qdot.allFinite()) why << "the hand's joint state is not finite";
+    else if (j.qdot.cwiseAbs().maxCoeff() > 1e3) why << "a hand joint spins faster than 1000 rad/s";
+  }
+  return why.str();
+}
+
+double HandScene::physics_wall_s() const { return impl_->world.bullet_wall_s(); }
+
+const HandCardSpec& HandScene::card() const { return impl_->spec.hand->card; }
+ArticulatedHand& HandScene::hand() { return *impl_->hand; }
+const ArticulatedHand& HandScene::hand() const { return *impl_->hand; }
+Eigen::VectorXd HandScene::to_hand_order(const Eigen::VectorXd& q) const { return impl_->to_hand_order(q); }
+int HandScene::tip_link(int finger) const {
+  impl_->check_finger(finger);
+  return impl_->tip_links[static_cast<std::size_t>(finger)];
+}
+
+}  // namespace griplab::engine

@@ -1,0 +1,96 @@
+#pragma once
+// One trial's physical state for an articulated hand (a hand card, hand_card_spec.h): a
+// multibody world (robot/multibody_world.h) with the table, the grasp target resting on it
+// and the hand on its arm (robot/articulated_hand.h), behind the Scene interface (scene.h).
+//
+// Frames:
+//   W  world, z up, table top at z = 0; the target starts resting with its centre of mass
+//      above the origin (table_placement.h).
+//   H  the hand frame of Scene: the hand's base link frame B (its palm). set_hand_target
+//      places B; the arm holds the wrist frame S = B * T_B_S.
+//   T  fingertip sensor frames (hand_card_spec.h), one per finger, in the card's finger order.
+//
+// The pre-grasp (TacDexGrasp Algorithm 1 before the squeeze; issue "multi-finger hand"): the
+// hand starts in its card's pre-grasp posture with the palm placed from the target's world
+// bounds, a top grasp: the grasp centre (the midpoint between the thumb's pad and the mean of
+// the other pads, at the pre-grasp posture) on the target's vertical axis at the grasp height,
+// the thumb-to-fingers axis along the target's shorter horizontal extent, and the palm's back
+// (z_B) as close to world up as that allows. `grasp_height_m` overrides the height (default:
+// the target's centre of mass, at least `kMinGraspHeight_m` so no fingertip starts in the table).
+//
+// Friction: every fingertip-object contact uses object.mu exactly, object-table object.mu_table,
+// hand-table `kHandTableMu`; multibody contacts use the Coulomb cone (multibody_world.h).
+
+#include "engine/object_spec.h"
+#include "engine/robot/articulated_hand.h"
+#include "engine/robot/hand_card_spec.h"
+#include "engine/robot/robot_description.h"
+#include "engine/scene.h"
+#include "engine/world_settings.h"
+
+#include <Eigen/Core>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace griplab::engine {
+
+/// An articulated hand as a run loads it once: its card and its robot description.
+struct HandModel {
+  HandCardSpec card;
+  RobotDescription robot;
+};
+
+struct HandSceneSpec {
+  WorldSettings world;
+  ObjectSpec object;
+  std::shared_ptr<const HandModel> hand;
+  double object_yaw_rad = 0.0;
+  double grasp_height_m = -1.0;  ///< grasp centre above the table; -1 = centre of mass
+
+  [[nodiscard]] std::vector<std::string> validate() const;
+};
+
+inline constexpr double kMinGraspHeight_m = 0.03;
+inline constexpr double kHandTableMu = 0.5;
+
+class HandScene final : public Scene {
+ public:
+  /// Builds the world. Throws InputError for bad specs or meshes.
+  explicit HandScene(const HandSceneSpec& spec);
+  ~HandScene() override;
+
+  // Scene. Tactile sensors: the card's fingers, in order.
+  void step() override;
+  [[nodiscard]] double time_s() const override;
+  [[nodiscard]] double time_step_s() const override;
+  void set_hand_target(const Eigen::Isometry3d& T_W_H) override;
+  [[nodiscard]] Eigen::Isometry3d initial_hand_pose_W() const override;
+  [[nodiscard]] Eigen::Isometry3d hand_pose_W() const override;
+  [[nodiscard]] int tactile_sensor_count() const override;
+  void tactile_contacts(int sensor, std::vector<TactileContact>& out) const override;
+  [[nodiscard]] Eigen::Isometry3d tactile_pose_W(int sensor) const override;
+  [[nodiscard]] Wrench wrist_wrench() const override;
+  [[nodiscard]] BodyState object_state() const override;
+  void set_object_mass(double mass_kg) override;
+  void apply_object_force(const Eigen::Vector3d& f_W) override;
+  [[nodiscard]] double table_normal_force_N() const override;
+  [[nodiscard]] std::string failure() const override;
+  [[nodiscard]] double physics_wall_s() const override;
+
+  // The articulated hand's own commands and state.
+  [[nodiscard]] const HandCardSpec& card() const;
+  [[nodiscard]] ArticulatedHand& hand();
+  [[nodiscard]] const ArticulatedHand& hand() const;
+  /// A card posture (in the card's joint order) in the hand's joint order.
+  [[nodiscard]] Eigen::VectorXd to_hand_order(const Eigen::VectorXd& card_posture) const;
+  /// Index of finger `finger`'s tip link in the hand.
+  [[nodiscard]] int tip_link(int finger) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace griplab::engine

@@ -1,0 +1,219 @@
+#include "experiments/hand_trial.h"
+
+#include "engine/input_error.h"
+#include "engine/tactile_pad.h"
+#include "experiments/force_window.h"
+#include "experiments/slip_tracker.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace griplab::experiments {
+namespace {
+
+using Phase = LiftPhase;
+
+class HandLift final {
+ public:
+  HandLift(const HandTrialInputs& in, const HandTraceSink& trace)
+      : in_(in), trace_(trace),
+        trace_every_(steps_per_sample(in.protocol.trace_rate_Hz, in.scene.world.time_step_s)),
+        pr_(in.protocol), scene_(in.scene), dt_(scene_.time_step_s()),
+        fingers_(scene_.tactile_sensor_count()),
+        sensors_(in.sensors, dt_, fingers_, in.seed),
+        window_(fingers_, static_cast<std::size_t>(std::max(1L, std::lround(in.scene.object.damage_window_s / dt_)))),
+        q_pre_(scene_.to_hand_order(scene_.card().pre_grasp_posture_rad)),
+        T_W_B0_(scene_.initial_hand_pose_W()),
+        z0_object_(scene_.object_state().T_W_B.translation().z()),
+        s_(static_cast<std::size_t>(fingers_), 0.0), s_touch_(s_), touching_(s_.size(), false),
+        ideal_(s_.size()) {
+    build_finger_directions();
+    contacts_.reserve(64);
+  }
+
+  engine::TrialMetrics run();
+
+ private:
+  void build_finger_directions();
+  void enter(Phase next) {
+    phase_ = next;
+    phase_start_s_ = scene_.time_s();
+  }
+  void advance_phase();
+  void command(double in_phase_s);
+  bool measure_after_step(long k);
+  void finish();
+  void emit_trace();
+  [[nodiscard]] int touching_count() const {
+    return static_cast<int>(std::count(touching_.begin(), touching_.end(), true));
+  }
+
+  const HandTrialInputs& in_;
+  const HandTraceSink& trace_;
+  long trace_every_;
+  const TrialProtocol& pr_;
+  engine::HandScene scene_;
+  double dt_;
+  int fingers_;
+  SensorSampler sensors_;
+  ForceWindow window_;
+  Eigen::VectorXd q_pre_;
+  std::vector<Eigen::VectorXd> delta_;  ///< per finger: delta_q_grasp on its joints only
+  Eigen::Isometry3d T_W_B0_;
+  double z0_object_;
+  int thumb_ = -1;
+
+  Phase phase_ = Phase::settle;
+  double phase_start_s_ = 0.0;
+  std::vector<double> s_;        ///< squeeze step per finger
+  std::vector<double> s_touch_;  ///< step at first contact
+  std::vector<bool> touching_;
+  std::vector<engine::PadTotals> ideal_;
+  std::vector<engine::TactileContact> contacts_;
+  SlipTracker slip_;
+  engine::TrialMetrics m_;
+};
+
+void HandLift::build_finger_directions() {
+  const engine::HandCardSpec& card = scene_.card();
+  const Eigen::VectorXd delta = scene_.to_hand_order(card.delta_q_grasp_rad);
+  for (int f = 0; f < fingers_; ++f) {
+    const engine::FingerSpec& finger = card.fingers[static_cast<std::size_t>(f)];
+    Eigen::VectorXd d = Eigen::VectorXd::Zero(delta.size());
+    for (const std::string& joint : finger.joints) {
+      const int j = scene_.hand().joint_index(joint);
+      d[j] = delta[j];
+    }
+    delta_.push_back(d);
+    if (finger.name == "thumb") thumb_ = f;
+  }
+}
+
+engine::TrialMetrics HandLift::run() {
+  long steps = 0;
+  long last_traced_step = -1;
+  for (long k = 0;; ++k) {
+    advance_phase();
+    if (phase_ == Phase::done) break;
+    sensors_.sample(k, scene_, ideal_, phase_ == Phase::settle);
+    const policies::Observation& seen = sensors_.observation(scene_.time_s());
+    for (int f = 0; f < fingers_; ++f) {
+      const auto i = static_cast<std::size_t>(f);
+      if (phase_ == Phase::close && !touching_[i] &&
+          seen.tactile[i].normal_N > pr_.contact_threshold_N) {
+        touching_[i] = true;
+        s_touch_[i] = s_[i];
+      }
+    }
+    command(scene_.time_s() - phase_start_s_);
+    scene_.step();
+    ++steps;
+    if (!measure_after_step(k)) break;
+    if (trace_ && k % trace_every_ == 0) {
+      emit_trace();
+      last_traced_step = steps;
+    }
+  }
+  // The series ends where the trial ended, also between two samples.
+  if (trace_ && last_traced_step != steps && steps > 0) emit_trace();
+  finish();
+  return m_;
+}
+
+void HandLift::advance_phase() {
+  const double in_phase_s = scene_.time_s() - phase_start_s_;
+  if (phase_ != Phase::close) {
+    if (const Phase next = next_timed_phase(phase_, in_phase_s, pr_); next != phase_) enter(next);
+    return;
+  }
+  if (touching_count() < fingers_ && in_phase_s < pr_.close_timeout_s) return;
+  const bool thumb = thumb_ < 0 || touching_[static_cast<std::size_t>(thumb_)];
+  if (touching_count() >= 2 && thumb) {
+    enter(Phase::squeeze);
+  } else {
+    m_.invalid_reason = "the fingers did not reach the object within protocol.close_timeout_s";
+    enter(Phase::done);
+  }
+}
+
+void HandLift::command(double in_phase_s) {
+  for (int f = 0; f < fingers_; ++f) {
+    const auto i = static_cast<std::size_t>(f);
+    if (phase_ == Phase::close && !touching_[i]) s_[i] += pr_.squeeze_rate_per_s * dt_;
+    if (phase_ == Phase::squeeze && touching_[i]) {
+      const double ramp = pr_.squeeze_s > 0.0 ? cosine_blend(in_phase_s / pr_.squeeze_s) : 1.0;
+      s_[i] = s_touch_[i] + pr_.squeeze_extra * ramp;
+    }
+  }
+  Eigen::VectorXd q = q_pre_;
+  for (int f = 0; f < fingers_; ++f) q += s_[static_cast<std::size_t>(f)] * delta_[static_cast<std::size_t>(f)];
+  scene_.hand().set_joint_targets(q);
+  Eigen::Isometry3d T_W_B = T_W_B0_;
+  T_W_B.translation().z() += lift_offset_m(phase_, in_phase_s, pr_);
+  scene_.set_hand_target(T_W_B);
+}
+
+bool HandLift::measure_after_step(long k) {
+  double sum_N = 0.0;
+  for (int f = 0; f < fingers_; ++f) {
+    scene_.tactile_contacts(f, contacts_);
+    ideal_[static_cast<std::size_t>(f)] = engine::pad_totals(contacts_);
+    const double mean_N = window_.push(f, k, ideal_[static_cast<std::size_t>(f)].normal_N);
+    m_.peak_contact_N = std::max(m_.peak_contact_N, mean_N);
+    sum_N += mean_N;
+  }
+  m_.peak_grip_N = std::max(m_.peak_grip_N, sum_N / fingers_);
+  if (std::string why = scene_.failure(); !why.empty()) {
+    m_.invalid_reason = why;
+    return false;
+  }
+  const Eigen::Vector3d p_B = scene_.hand_pose_W().inverse() * scene_.object_state().T_W_B.translation();
+  slip_.update(phase_ == Phase::lift || phase_ == Phase::hold, phase_ == Phase::hold, p_B);
+  return true;
+}
+
+void HandLift::emit_trace() {
+  HandTraceSample s;
+  s.t_s = scene_.time_s();
+  s.phase = phase_name(phase_);
+  s.wrist = sensors_.wrist().wrench;
+  for (int f = 0; f < fingers_; ++f) {
+    s.tactile.push_back(sensors_.tactile(f));
+    s.ideal_normal_N.push_back(ideal_[static_cast<std::size_t>(f)].normal_N);
+  }
+  const engine::JointReadings joints = scene_.hand().joints();
+  s.q = joints.q;
+  s.servo_effort = joints.servo_effort;
+  s.object_p_W = scene_.object_state().T_W_B.translation();
+  s.hand_p_W = scene_.hand_pose_W().translation();
+  s.slip_mm = 1e3 * slip_.since_lift_m();
+  trace_(s);
+}
+
+void HandLift::finish() {
+  m_.sim_s = scene_.time_s();
+  int touching_now = 0;
+  double sum_N = 0.0;
+  for (const engine::PadTotals& t : ideal_) {
+    sum_N += t.normal_N;
+    if (t.normal_N > pr_.contact_threshold_N) ++touching_now;
+  }
+  m_.final_grip_N = sum_N / fingers_;
+  m_.slip_mm = 1e3 * slip_.since_lift_m();
+  m_.lift_mm = 1e3 * (scene_.object_state().T_W_B.translation().z() - z0_object_);
+  const bool lost = touching_now < 2 || slip_.since_lift_m() > kHandLiftSlipLimit_m;
+  m_.slipped = m_.invalid_reason.empty() &&
+               (lost || slip_.since_hold_m() > in_.scene.object.slip_tolerance_m);
+  m_.damaged = in_.scene.object.damage == engine::DamageKind::normal_force &&
+               m_.peak_contact_N > in_.scene.object.damage_threshold_N;
+}
+
+}  // namespace
+
+engine::TrialMetrics run_hand_trial(const HandTrialInputs& in, const HandTraceSink& trace) {
+  require_valid(in.protocol, in.sensors, in.scene.world.time_step_s);
+  HandLift trial(in, trace);
+  return trial.run();
+}
+
+}  // namespace griplab::experiments

@@ -1,0 +1,66 @@
+#pragma once
+// One lift trial of an articulated hand (engine::HandScene) under the pre-computed squeeze
+// baseline (TacDexGrasp's comparison [10]: position control to a squeezed posture, no force
+// feedback), all times in s of simulated time:
+//
+//   settle   the hand waits at the pre-grasp, the object settles on the table    (settle_s)
+//   close    each finger's step s grows at squeeze_rate_per_s along its part of the card's
+//            delta_q_grasp until its fingertip sensor reads more than contact_threshold_N
+//            (TacDexGrasp Algorithm 1, lines 2-6); at most close_timeout_s
+//   squeeze  every touching finger's s grows by squeeze_extra, on a cosine profile  (squeeze_s)
+//   lift     the palm rises lift_height_m on a cosine profile                       (lift_s)
+//   hold     the palm stays still                                                  (hold_s)
+//
+// Joint targets are q = q_pregrasp + sum over fingers of s_f * delta_q_grasp restricted to the
+// finger's joints. The close ends when every finger touches, or at the timeout with the thumb
+// and at least one other finger touching; otherwise the trial is `invalid` ("the fingers did
+// not reach the object"). Metrics from the ideal fingertip forces, each averaged over the
+// object's damage window: peak_grip_N the largest mean over the fingers, peak_contact_N the
+// largest single fingertip, final_grip_N the mean at the end. Slipped: at the end fewer than
+// two fingertips touch, or the object moved in the palm frame by more than
+// object.slip_tolerance_m during the hold, or by more than 20 mm since the lift started.
+
+#include "engine/hand_scene.h"
+#include "engine/trial_outcome.h"
+#include "experiments/sensor_sampler.h"
+#include "experiments/trial_protocol.h"
+
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+namespace griplab::experiments {
+
+struct HandTrialInputs {
+  engine::HandSceneSpec scene;
+  TrialProtocol protocol;
+  SensorSuite sensors;
+  std::uint64_t seed = 0;
+};
+
+/// One row of a hand trial's time series (`griplab trace`), the state after a step.
+struct HandTraceSample {
+  double t_s = 0.0;
+  const char* phase = "";
+  engine::Wrench wrist;                   ///< tared, as measured, frame S
+  std::vector<engine::PadTotals> tactile;  ///< per finger, as measured (sensor frame T)
+  std::vector<double> ideal_normal_N;      ///< per finger
+  Eigen::VectorXd q;                       ///< joint positions, the hand's joint order [rad]
+  Eigen::VectorXd servo_effort;            ///< servo torques of the last step [N m]
+  Eigen::Vector3d object_p_W = Eigen::Vector3d::Zero();
+  Eigen::Vector3d hand_p_W = Eigen::Vector3d::Zero();
+  double slip_mm = 0.0;
+};
+
+using HandTraceSink = std::function<void(const HandTraceSample&)>;
+
+/// Largest slide since the lift start that still counts as held, whatever the card's
+/// hold tolerance [m].
+inline constexpr double kHandLiftSlipLimit_m = 0.02;
+
+/// Runs the trial. `trace`, if set, receives one sample every 1/protocol.trace_rate_Hz and
+/// the final state. Throws InputError if the scene cannot be built.
+[[nodiscard]] engine::TrialMetrics run_hand_trial(const HandTrialInputs& inputs,
+                                                  const HandTraceSink& trace = {});
+
+}  // namespace griplab::experiments

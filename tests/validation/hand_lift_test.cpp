@@ -1,0 +1,109 @@
+// The LEAP Hand's lift under the pre-computed squeeze (experiments/hand_trial.h) against the
+// Coulomb bound on its own measured forces: an object is carried exactly when the friction
+// the fingertips can give, mu times the sum of their normal forces, exceeds its weight.
+
+#include "engine/input_error.h"
+#include "experiments/hand_card.h"
+#include "experiments/hand_trial.h"
+#include "experiments/trace_writer.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <memory>
+
+namespace griplab::experiments {
+namespace {
+
+std::shared_ptr<const engine::HandModel> leap_hand() {
+  static const auto model = [] {
+    LoadedHand loaded = load_hand_card(GRIPLAB_SOURCE_DIR "/assets/hands/leap_hand.toml");
+    auto m = std::make_shared<engine::HandModel>();
+    m->card = std::move(loaded.card);
+    m->robot = std::move(loaded.robot);
+    return m;
+  }();
+  return model;
+}
+
+HandTrialInputs cube_lift(double mass_kg, double mu) {
+  HandTrialInputs in;
+  in.scene.hand = leap_hand();
+  in.scene.object.shape = engine::ShapeKind::box;
+  in.scene.object.size_m = Eigen::Vector3d::Constant(0.05);
+  in.scene.object.mass_kg = mass_kg;
+  in.scene.object.mu = mu;
+  in.protocol.settle_s = 0.2;
+  in.protocol.lift_height_m = 0.05;
+  in.protocol.lift_s = 1.0;
+  in.protocol.hold_s = 1.0;
+  in.seed = 7;
+  return in;
+}
+
+/// Upper bound on the friction the fingertips gave at the end: mu times the summed normals.
+double friction_bound_N(const engine::TrialMetrics& m, const HandTrialInputs& in) {
+  const auto fingers = static_cast<double>(in.scene.hand->card.fingers.size());
+  return in.scene.object.mu * m.final_grip_N * fingers;
+}
+
+TEST(HandLift, ALightCubeIsCarriedAndTheBoundCoversItsWeight) {
+  const HandTrialInputs in = cube_lift(0.02, 0.8);
+  const engine::TrialMetrics m = run_hand_trial(in);
+  ASSERT_TRUE(m.invalid_reason.empty()) << m.invalid_reason;
+  EXPECT_FALSE(m.slipped);
+  EXPECT_NEAR(m.lift_mm, 50.0, 2.0);
+  EXPECT_LT(m.slip_mm, 5.0);
+  EXPECT_GT(friction_bound_N(m, in), 0.02 * 9.81);
+}
+
+TEST(HandLift, AHeavyCubeBeyondTheBoundFalls) {
+  // The squeeze does not depend on the mass: its normal forces are the light cube's, and
+  // mu = 0.3 times their sum is far below 0.2 kg x g.
+  const HandTrialInputs light = cube_lift(0.02, 0.3);
+  const engine::TrialMetrics held = run_hand_trial(light);
+  ASSERT_TRUE(held.invalid_reason.empty()) << held.invalid_reason;
+  ASSERT_LT(friction_bound_N(held, light), 0.5 * 0.2 * 9.81);
+  const engine::TrialMetrics m = run_hand_trial(cube_lift(0.2, 0.3));
+  ASSERT_TRUE(m.invalid_reason.empty()) << m.invalid_reason;
+  EXPECT_TRUE(m.slipped);
+  EXPECT_LT(m.lift_mm, 10.0);
+}
+
+TEST(HandLift, AnObjectOutOfReachIsInvalidWithTheReason) {
+  HandTrialInputs in = cube_lift(0.05, 0.8);
+  in.scene.object.size_m = Eigen::Vector3d(0.01, 0.01, 0.01);  // between the closing fingers
+  in.scene.grasp_height_m = 0.2;                               // the hand closes in the air
+  const engine::TrialMetrics m = run_hand_trial(in);
+  EXPECT_NE(m.invalid_reason.find("did not reach the object"), std::string::npos) << m.invalid_reason;
+}
+
+TEST(HandLift, TraceHasEveryFingerAndJointAndEndsWithTheTrial) {
+  const auto dir = std::filesystem::path(GRIPLAB_BINARY_DIR) / "test_tmp" / "hand_trace";
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "e.toml") << "[experiment]\nname = \"t\"\n[hand]\ncard = \"leap_hand\"\n"
+                                   "[protocol]\nsettle_s = 0.1\nlift_s = 0.5\nhold_s = 0.2\n"
+                                   "trace_rate_Hz = 100\n";
+  const Experiment e(load_experiment(dir / "e.toml", {}));
+  const TrialRow row = write_trace_csv(e, 0, dir / "trace.csv");
+  std::ifstream in(dir / "trace.csv");
+  std::string header;
+  std::getline(in, header);
+  for (const char* column : {"thumb_normal_N", "index_shear_y_N", "q15_rad", "tau0_Nm", "slip_mm"}) {
+    EXPECT_NE(header.find(column), std::string::npos) << column;
+  }
+  std::string line;
+  std::string last;
+  int rows = 0;
+  while (std::getline(in, line)) {
+    last = line;
+    ++rows;
+  }
+  EXPECT_GT(rows, 10);
+  EXPECT_EQ(std::stod(last.substr(0, last.find(','))), row.metrics.sim_s);
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace griplab::experiments
