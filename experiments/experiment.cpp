@@ -225,6 +225,19 @@ ParameterValue parameter_of(const std::string& key, const ConfigValue& v) {
   return p;
 }
 
+/// Articulated hands run the pre-computed squeeze (hand_trial.h): no grip policy applies, so
+/// a policy, force-controller or grip key on one is a mistake to report, not to ignore.
+void refuse_grip_keys(const FlatConfig& cfg) {
+  for (const auto& [key, value] : cfg) {
+    if (key.starts_with("policy.") || key.starts_with("force_controller.") ||
+        key.starts_with("grip.")) {
+      throw InputError(value.origin + ": " + key + ": an articulated hand (hand.card = " +
+                       cfg.at("hand.card").to_text() +
+                       ") runs the pre-computed squeeze; grip policies apply to the pinch gripper");
+    }
+  }
+}
+
 }  // namespace
 
 std::vector<KeyInfo> list_trial_keys() {
@@ -315,6 +328,27 @@ void Experiment::prepare_hand_of(const ResolvedTrial& r) {
   hands_.emplace(r.hand_card_file, std::move(model));
 }
 
+void Experiment::apply_hand_card(FlatConfig& cfg, ResolvedTrial& r) const {
+  const auto it = cfg.find("hand.card");
+  if (it == cfg.end() || !it->second.is_text()) return;
+  const std::string card = std::get<std::string>(it->second.value);
+  const std::filesystem::path path = hand_card_path(card);
+  if (!std::filesystem::is_regular_file(path)) {
+    throw InputError(it->second.origin + ": hand.card = \"" + card + "\": no card " +
+                     path.string() + " (see `griplab list hands`)");
+  }
+  if (const auto h = hands_.find(path); h != hands_.end()) {
+    r.hand_card_file = path;
+    r.hand_model = h->second;
+  } else if (hand_card_kind(path) == "urdf") {
+    r.hand_card_file = path;  // loaded by prepare_hand_of
+  } else {
+    for (auto& [k, v] : load_flat_toml(path, "")) {
+      if (k != "hand.kind" && k != "hand.name") cfg.emplace(k, v);
+    }
+  }
+}
+
 ResolvedTrial Experiment::resolve(std::uint64_t trial) const { return resolve_at(trial, {}); }
 
 ResolvedTrial Experiment::resolve_at(std::uint64_t trial, const DrawEnd& end) const {
@@ -341,24 +375,7 @@ ResolvedTrial Experiment::resolve_at(std::uint64_t trial, const DrawEnd& end) co
     for (auto& [k, v] : load_flat_toml(path, "object.")) cfg.emplace(k, v);
     cfg.emplace("object.name", ConfigValue{card, path.string()});
   }
-  // A hand card: the parallel jaw's fills the hand.* keys like an object card; an articulated
-  // hand's is loaded whole (hand_card.h).
-  if (const auto it = cfg.find("hand.card"); it != cfg.end() && it->second.is_text()) {
-    const std::string card = std::get<std::string>(it->second.value);
-    const std::filesystem::path path = hand_card_path(card);
-    if (!std::filesystem::is_regular_file(path)) {
-      throw InputError(it->second.origin + ": hand.card = \"" + card + "\": no card " +
-                       path.string() + " (see `griplab list hands`)");
-    }
-    if (hand_card_kind(path) == "urdf") {
-      r.hand_card_file = path;
-      if (const auto h = hands_.find(path); h != hands_.end()) r.hand_model = h->second;
-    } else {
-      for (auto& [k, v] : load_flat_toml(path, "")) {
-        if (k != "hand.kind" && k != "hand.name") cfg.emplace(k, v);
-      }
-    }
-  }
+  apply_hand_card(cfg, r);
   // A mesh object is named after its file, unless a name comes with it: from the same file
   // or card, or from --set when the mesh came from --set too.
   if (const auto mesh = cfg.find("object.mesh"); mesh != cfg.end() && mesh->second.is_text()) {
@@ -381,6 +398,7 @@ ResolvedTrial Experiment::resolve_at(std::uint64_t trial, const DrawEnd& end) co
     cfg[d.key] = v;
   }
 
+  if (!r.hand_card_file.empty()) refuse_grip_keys(cfg);
   TrialSettings t;
   ConfigReader reader(cfg);
   visit_trial_fields(reader, t);

@@ -82,6 +82,9 @@ class Experiment final : public TrialSource {
   /// Loads, validates and decomposes the trial's mesh object, once per distinct mesh.
   /// Throws InputError.
   void prepare_mesh_of(const ResolvedTrial& r);
+  /// Applies hand.card: a parallel jaw's card fills the hand.* keys left open; an articulated
+  /// hand's card is named in `r` (with its model, once prepare_hand_of has loaded it).
+  void apply_hand_card(FlatConfig& cfg, ResolvedTrial& r) const;
   /// Loads the trial's articulated hand card and robot, once per distinct card. Throws
   /// InputError.
   void prepare_hand_of(const ResolvedTrial& r);

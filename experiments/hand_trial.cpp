@@ -6,6 +6,7 @@
 #include "experiments/slip_tracker.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 namespace griplab::experiments {
@@ -31,7 +32,7 @@ class HandLift final {
     contacts_.reserve(64);
   }
 
-  engine::TrialMetrics run();
+  engine::TrialMetrics run(TrialTiming* timing);
 
  private:
   void build_finger_directions();
@@ -89,7 +90,8 @@ void HandLift::build_finger_directions() {
   }
 }
 
-engine::TrialMetrics HandLift::run() {
+engine::TrialMetrics HandLift::run(TrialTiming* timing) {
+  const auto loop_start = std::chrono::steady_clock::now();
   long steps = 0;
   long last_traced_step = -1;
   for (long k = 0;; ++k) {
@@ -116,6 +118,12 @@ engine::TrialMetrics HandLift::run() {
   }
   // The series ends where the trial ended, also between two samples.
   if (trace_ && last_traced_step != steps && steps > 0) emit_trace();
+  if (timing) {
+    timing->steps = steps;
+    timing->bullet_s = scene_.physics_wall_s();
+    timing->loop_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - loop_start).count();
+  }
   finish();
   return m_;
 }
@@ -210,10 +218,11 @@ void HandLift::finish() {
 
 }  // namespace
 
-engine::TrialMetrics run_hand_trial(const HandTrialInputs& in, const HandTraceSink& trace) {
+engine::TrialMetrics run_hand_trial(const HandTrialInputs& in, const HandTraceSink& trace,
+                                    TrialTiming* timing) {
   require_valid(in.protocol, in.sensors, in.scene.world.time_step_s);
   HandLift trial(in, trace);
-  return trial.run();
+  return trial.run(timing);
 }
 
 }  // namespace griplab::experiments

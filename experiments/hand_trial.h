@@ -22,6 +22,7 @@
 
 #include "engine/hand_scene.h"
 #include "engine/trial_outcome.h"
+#include "experiments/pinch_trial.h"
 #include "experiments/sensor_sampler.h"
 #include "experiments/trial_protocol.h"
 
@@ -60,7 +61,9 @@ inline constexpr double kHandLiftSlipLimit_m = 0.02;
 
 /// Runs the trial. `trace`, if set, receives one sample every 1/protocol.trace_rate_Hz and
 /// the final state. Throws InputError if the scene cannot be built.
+/// `timing`, if set, receives the loop's wall times.
 [[nodiscard]] engine::TrialMetrics run_hand_trial(const HandTrialInputs& inputs,
-                                                  const HandTraceSink& trace = {});
+                                                  const HandTraceSink& trace = {},
+                                                  TrialTiming* timing = nullptr);
 
 }  // namespace griplab::experiments

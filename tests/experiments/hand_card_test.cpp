@@ -1,6 +1,7 @@
 // Hand cards (experiments/hand_card.h): the parallel jaw's card is the pinch gripper's
 // defaults, key for key; the LEAP Hand's card loads with its robot and checks against it.
 
+#include "engine/input_error.h"
 #include "experiments/experiment.h"
 #include "experiments/hand_card.h"
 #include "test_files.h"
@@ -51,6 +52,19 @@ TEST(HandCard, AnArticulatedCardGivesTheTrialItsHand) {
   const ResolvedTrial r = e.resolve(0);
   ASSERT_NE(r.hand_model, nullptr);
   EXPECT_EQ(r.hand_model->card.name, "leap_hand");
+}
+
+TEST(HandCard, AnArticulatedHandRefusesGripPolicyKeys) {
+  const test::TempDir dir;
+  const auto file = write_experiment_file(dir, "[experiment]\nname = \"d\"\n[hand]\ncard = \"leap_hand\"\n");
+  for (const char* set : {"policy.K_L=2", "grip.initial_N=1", "force_controller.Kp_per_s=3"}) {
+    try {
+      const Experiment e(load_experiment(file, {set}));
+      ADD_FAILURE() << set << " was accepted";
+    } catch (const InputError& err) {
+      EXPECT_NE(std::string(err.what()).find("pre-computed squeeze"), std::string::npos) << err.what();
+    }
+  }
 }
 
 }  // namespace

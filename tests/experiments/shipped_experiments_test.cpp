@@ -9,6 +9,9 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -28,6 +31,17 @@ std::vector<fs::path> shipped_files() {
   return files;
 }
 
+/// The shared YCB scans, which the ycb_* object cards read; a fresh clone without them runs
+/// every experiment but those.
+const fs::path kYcbDir = fs::path(GRIPLAB_SOURCE_DIR) / ".." / "shared" / "meshes" / "ycb";
+
+bool needs_absent_ycb_scans(const fs::path& file) {
+  if (fs::is_directory(kYcbDir)) return false;
+  std::ifstream in(file);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return text.find("\"ycb_") != std::string::npos;
+}
+
 Experiment load(const std::string& name) {
   return Experiment(load_experiment(kExperimentsDir / (name + ".toml"), {}));
 }
@@ -37,6 +51,11 @@ TEST(ShippedExperiments, EveryFileLoadsWithItsTracedTrialsInRange) {
   ASSERT_GE(files.size(), 6u);
   for (const fs::path& file : files) {
     SCOPED_TRACE(file.string());
+    if (needs_absent_ycb_scans(file)) {
+      std::cout << "[shipped] " << file.filename().string() << " skipped: " << kYcbDir.string()
+                << " is absent\n";
+      continue;
+    }
     const Experiment experiment(load_experiment(file, {}));  // throws on any bad key or value
     EXPECT_GT(experiment.trial_count(), 0u);
     EXPECT_FALSE(experiment.file().description.empty());
