@@ -4,6 +4,7 @@
 #include "engine/robot/urdf_geometry.h"
 #include "engine/robot/urdf_parse.h"
 
+#include "engine/field_check.h"
 #include "engine/input_error.h"
 
 #include <fstream>
@@ -18,14 +19,8 @@ namespace fs = std::filesystem;
 
 std::string where(const fs::path& urdf) { return "URDF '" + urdf.string() + "'"; }
 
-std::string join(const std::vector<std::string>& parts) {
-  std::string out;
-  for (std::size_t i = 0; i < parts.size(); ++i) out += (i ? "; " : "") + parts[i];
-  return out;
-}
-
 [[noreturn]] void fail(const fs::path& urdf, const std::vector<std::string>& problems) {
-  throw InputError(where(urdf) + ": " + join(problems));
+  throw InputError(where(urdf) + ": " + join_problems(problems));
 }
 
 std::string read_text(const fs::path& urdf) {
@@ -40,17 +35,9 @@ std::string read_text(const fs::path& urdf) {
   return text.str();
 }
 
-/// urdfdom's rejection: the tree problems when the joints do not form one (urdfdom's own
-/// message does not name them), else urdfdom's messages.
-[[noreturn]] void fail_parse(const fs::path& urdf, const UrdfParse& parsed,
-                             const std::optional<UrdfStructure>& structure) {
-  if (structure) {
-    TreeOrder unused;
-    std::vector<std::string> problems =
-        order_kinematic_tree(structure->links, structure->joints, unused);
-    if (!problems.empty()) fail(urdf, problems);
-  }
-  fail(urdf, {"urdfdom rejected it: " + join(parsed.errors)});
+/// urdfdom's rejection, with its messages.
+[[noreturn]] void fail_parse(const fs::path& urdf, const UrdfParse& parsed) {
+  fail(urdf, {"urdfdom rejected it: " + join_problems(parsed.errors)});
 }
 
 Eigen::Isometry3d to_isometry(const urdf::Pose& pose) {
@@ -156,15 +143,18 @@ double RobotDescription::total_mass_kg() const {
 
 RobotDescription load_robot_description(const fs::path& urdf) {
   const std::string xml = read_text(urdf);
-  const UrdfParse parsed = parse_urdf(xml);
+  // The joints must form a tree before urdfdom reads the file: its message for a loop does
+  // not name the joints, and it leaks the half-built model (parent-child shared_ptr cycles).
   const std::optional<UrdfStructure> structure = scan_urdf_structure(xml);
-  if (!parsed.model || !structure) fail_parse(urdf, parsed, structure);
-
   TreeOrder order;
-  if (auto problems = order_kinematic_tree(structure->links, structure->joints, order);
-      !problems.empty()) {
-    fail(urdf, problems);
+  if (structure) {
+    if (auto problems = order_kinematic_tree(structure->links, structure->joints, order);
+        !problems.empty()) {
+      fail(urdf, problems);
+    }
   }
+  const UrdfParse parsed = parse_urdf(xml);
+  if (!parsed.model || !structure) fail_parse(urdf, parsed);
   RobotDescription out;
   out.name = parsed.model->getName();
   out.urdf_file = urdf;
