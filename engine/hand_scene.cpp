@@ -55,6 +55,7 @@ struct HandScene::Impl {
   std::vector<int> tip_links;
   std::vector<int> card_to_hand;  ///< hand joint index of each card posture entry
   mutable std::vector<BodyContact> scratch;
+  mutable JointReadings joints;  ///< failure()'s buffer: read every step, allocated once
 
   explicit Impl(const HandSceneSpec& s) : spec(s), world(s.world) {
     build_object();
@@ -237,21 +238,18 @@ double HandScene::table_normal_force_N() const {
 
 std::string HandScene::failure() const {
   const Impl& s = *impl_;
-  const double limit = s.spec.world.max_speed_m_s;
   const BodyState o = object_state();
-  std::ostringstream why;
-  if (!o.T_W_B.translation().allFinite() || !o.v_W.allFinite()) {
-    why << "the object's state is not finite";
-  } else if (o.v_W.norm() > limit) {
+  if (!o.T_W_B.translation().allFinite() || !o.v_W.allFinite()) return "the object's state is not finite";
+  if (o.v_W.norm() > s.spec.world.max_speed_m_s) {
+    std::ostringstream why;
     why << "the object moves at " << o.v_W.norm() << " m/s > world.max_speed_m_s";
-  } else if (o.T_W_B.translation().z() < -0.05) {
-    why << "the object fell through the table";
-  } else {
-    const JointReadings j = s.hand->joints();
-    if (!j.q.allFinite() || !j.qdot.allFinite()) why << "the hand's joint state is not finite";
-    else if (j.qdot.cwiseAbs().maxCoeff() > 1e3) why << "a hand joint spins faster than 1000 rad/s";
+    return why.str();
   }
-  return why.str();
+  if (o.T_W_B.translation().z() < -0.05) return "the object fell through the table";
+  s.hand->read_joints(s.joints);
+  if (!s.joints.q.allFinite() || !s.joints.qdot.allFinite()) return "the hand's joint state is not finite";
+  if (s.joints.qdot.cwiseAbs().maxCoeff() > 1e3) return "a hand joint spins faster than 1000 rad/s";
+  return {};
 }
 
 double HandScene::physics_wall_s() const { return impl_->world.bullet_wall_s(); }

@@ -13,6 +13,7 @@
 #include "experiments/key_info.h"
 #include "experiments/pinch_trial.h"
 #include "experiments/trial_fields.h"
+#include "experiments/trial_keys.h"
 #include "experiments/trial_source.h"
 #include "policies/param_fields.h"
 
@@ -42,9 +43,6 @@ struct ResolvedTrial {
   std::shared_ptr<const engine::HandModel> hand_model;
   std::uint64_t group = 0;
 };
-
-/// Every key a trial reads, with its default, unit, range and meaning (`griplab list keys`).
-[[nodiscard]] std::vector<KeyInfo> list_trial_keys();
 
 class Experiment final : public TrialSource {
  public:

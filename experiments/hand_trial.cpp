@@ -4,9 +4,9 @@
 #include "engine/tactile_pad.h"
 #include "experiments/force_window.h"
 #include "experiments/slip_tracker.h"
+#include "experiments/step_loop.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 
 namespace griplab::experiments {
@@ -34,6 +34,11 @@ class HandLift final {
 
   engine::TrialMetrics run(TrialTiming* timing);
 
+  // The step loop's calls (step_loop.h).
+  bool before_step(long k);
+  bool after_step(long k);
+  void emit_trace();
+
  private:
   void build_finger_directions();
   void enter(Phase next) {
@@ -42,9 +47,7 @@ class HandLift final {
   }
   void advance_phase();
   void command(double in_phase_s);
-  bool measure_after_step(long k);
   void finish();
-  void emit_trace();
   [[nodiscard]] int touching_count() const {
     return static_cast<int>(std::count(touching_.begin(), touching_.end(), true));
   }
@@ -91,41 +94,26 @@ void HandLift::build_finger_directions() {
 }
 
 engine::TrialMetrics HandLift::run(TrialTiming* timing) {
-  const auto loop_start = std::chrono::steady_clock::now();
-  long steps = 0;
-  long last_traced_step = -1;
-  for (long k = 0;; ++k) {
-    advance_phase();
-    if (phase_ == Phase::done) break;
-    sensors_.sample(k, scene_, ideal_, phase_ == Phase::settle);
-    const policies::Observation& seen = sensors_.observation(scene_.time_s());
-    for (int f = 0; f < fingers_; ++f) {
-      const auto i = static_cast<std::size_t>(f);
-      if (phase_ == Phase::close && !touching_[i] &&
-          seen.tactile[i].normal_N > pr_.contact_threshold_N) {
-        touching_[i] = true;
-        s_touch_[i] = s_[i];
-      }
-    }
-    command(scene_.time_s() - phase_start_s_);
-    scene_.step();
-    ++steps;
-    if (!measure_after_step(k)) break;
-    if (trace_ && k % trace_every_ == 0) {
-      emit_trace();
-      last_traced_step = steps;
-    }
-  }
-  // The series ends where the trial ended, also between two samples.
-  if (trace_ && last_traced_step != steps && steps > 0) emit_trace();
-  if (timing) {
-    timing->steps = steps;
-    timing->bullet_s = scene_.physics_wall_s();
-    timing->loop_s =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - loop_start).count();
-  }
+  run_step_loop(*this, scene_, static_cast<bool>(trace_), trace_every_, timing);
   finish();
   return m_;
+}
+
+bool HandLift::before_step(long k) {
+  advance_phase();
+  if (phase_ == Phase::done) return false;
+  sensors_.sample(k, scene_, ideal_, phase_ == Phase::settle);
+  const policies::Observation& seen = sensors_.observation(scene_.time_s());
+  for (int f = 0; f < fingers_; ++f) {
+    const auto i = static_cast<std::size_t>(f);
+    if (phase_ == Phase::close && !touching_[i] &&
+        seen.tactile[i].normal_N > pr_.contact_threshold_N) {
+      touching_[i] = true;
+      s_touch_[i] = s_[i];
+    }
+  }
+  command(scene_.time_s() - phase_start_s_);
+  return true;
 }
 
 void HandLift::advance_phase() {
@@ -161,7 +149,7 @@ void HandLift::command(double in_phase_s) {
   scene_.set_hand_target(T_W_B);
 }
 
-bool HandLift::measure_after_step(long k) {
+bool HandLift::after_step(long k) {
   double sum_N = 0.0;
   for (int f = 0; f < fingers_; ++f) {
     scene_.tactile_contacts(f, contacts_);

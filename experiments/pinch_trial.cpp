@@ -5,10 +5,10 @@
 #include "experiments/force_window.h"
 #include "experiments/pour_profile.h"
 #include "experiments/slip_tracker.h"
+#include "experiments/step_loop.h"
 
 #include <algorithm>
 #include <array>
-#include <chrono>
 #include <cmath>
 #include <sstream>
 
@@ -40,6 +40,11 @@ class PinchLift final {
 
   engine::TrialMetrics run(TrialTiming* timing);
 
+  // The step loop's calls (step_loop.h).
+  bool before_step(long k);
+  bool after_step(long k);
+  void emit_trace();
+
  private:
   static constexpr int kPads = 2;
 
@@ -50,8 +55,6 @@ class PinchLift final {
   void advance_phase();
   void decide(long k);
   void command(double in_phase_s);
-  bool measure_after_step(long k);
-  void emit_trace();
   void finish();
 
   const TrialInputs& in_;
@@ -82,34 +85,19 @@ class PinchLift final {
 };
 
 engine::TrialMetrics PinchLift::run(TrialTiming* timing) {
-  const auto loop_start = std::chrono::steady_clock::now();
-  long steps = 0;
-  long last_traced_step = -1;
-  for (long k = 0;; ++k) {
-    advance_phase();  // decided on the state after the previous step
-    if (phase_ == Phase::done) break;
-    const double in_phase_s = scene_.time_s() - phase_start_s_;
-    sensors_.sample(k, scene_, ideal_pad_, phase_ == Phase::settle);
-    decide(k);
-    command(in_phase_s);
-    scene_.step();
-    ++steps;
-    if (!measure_after_step(k)) break;
-    if (trace_ && (k % trace_every_ == 0)) {
-      emit_trace();
-      last_traced_step = steps;
-    }
-  }
-  // The series ends where the trial ended, also when its last step fell between two samples.
-  if (trace_ && last_traced_step != steps && steps > 0) emit_trace();
-  if (timing) {
-    timing->steps = steps;
-    timing->bullet_s = scene_.physics_wall_s();
-    timing->loop_s =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - loop_start).count();
-  }
+  run_step_loop(*this, scene_, static_cast<bool>(trace_), trace_every_, timing);
   finish();
   return m_;
+}
+
+bool PinchLift::before_step(long k) {
+  advance_phase();  // decided on the state after the previous step
+  if (phase_ == Phase::done) return false;
+  const double in_phase_s = scene_.time_s() - phase_start_s_;
+  sensors_.sample(k, scene_, ideal_pad_, phase_ == Phase::settle);
+  decide(k);
+  command(in_phase_s);
+  return true;
 }
 
 void PinchLift::advance_phase() {
@@ -160,7 +148,7 @@ void PinchLift::command(double in_phase_s) {
 }
 
 /// Ideal state after the step: metrics and failure checks; false once the trial is invalid.
-bool PinchLift::measure_after_step(long k) {
+bool PinchLift::after_step(long k) {
   for (int pad = 0; pad < kPads; ++pad) {
     scene_.tactile_contacts(pad, contacts_);
     ideal_pad_[static_cast<std::size_t>(pad)] = engine::pad_totals(contacts_);

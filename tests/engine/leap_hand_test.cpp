@@ -41,7 +41,6 @@ double urdf_mass_sum_kg(const fs::path& file) {
 }
 
 TEST(LeapHandTest, HasSixteenRevoluteJointsAndTheUrdfMass) {
-  if (!fs::exists(leap_urdf())) GTEST_SKIP() << leap_urdf() << " not in this checkout";
   const RobotDescription robot = load_robot_description(leap_urdf());
   int revolute = 0;
   for (const JointDescription& j : robot.joints) revolute += j.kind == JointKind::revolute ? 1 : 0;
@@ -60,7 +59,6 @@ TEST(LeapHandTest, HasSixteenRevoluteJointsAndTheUrdfMass) {
 // the links' centres of mass (1.4 mm of fingertip sag). Started there, every fingertip stays
 // within 1 mm of that static pose.
 TEST(LeapHandTest, OpenHandHoldsItsPostureUnderGravity) {
-  if (!fs::exists(leap_urdf())) GTEST_SKIP() << leap_urdf() << " not in this checkout";
   const RobotDescription robot = load_robot_description(leap_urdf());
   MultibodyWorld world{WorldSettings{}};
   HandSettings settings;

@@ -360,7 +360,8 @@ TEST_F(RobotDescriptionTest, RevoluteWithoutLimitsQuotesUrdfdomNamingJoint) {
 }
 
 TEST(LeapHandSharedCopyTest, FailsNamingTheMissingPalmMesh) {
-  const fs::path urdf = "/work/shared/hands/leap_hand/robot.urdf";
+  // The shared copy beside the checkout (../shared), absent on a machine with the clone alone.
+  const fs::path urdf = fs::path(GRIPLAB_SOURCE_DIR) / ".." / "shared" / "hands" / "leap_hand" / "robot.urdf";
   if (!fs::exists(urdf)) GTEST_SKIP() << urdf << " is not on this machine";
   try {
     (void)load_robot_description(urdf);

@@ -227,7 +227,6 @@ std::string describe_touch(const GraspRun& run, const HandCardSpec& card) {
 // the force ON the link) sum to -m g_W, every contact is inside its cone |f_t| <= mu N, and
 // the table carries nothing.
 TEST(LeapHandGraspTest, StaticHoldCarriesTheWeight) {
-  if (!fs::exists(leap_card())) GTEST_SKIP() << leap_card() << " not in this checkout";
   const auto start = std::chrono::steady_clock::now();
   const ObjectSpec box = held_box();
   const Eigen::Vector3d weight_W(0, 0, box.mass_kg * WorldSettings{}.gravity_z_m_s2);
@@ -346,7 +345,6 @@ JointBalance joint_balance(const ArticulatedHand& hand, const RobotDescription& 
 // checked torque) is not in the closed form, so this run's model has it set to zero; its
 // viscous damping stays (it acts on qdot, ~0 at rest).
 TEST(LeapHandGraspTest, ServoTorqueIsJacobianTransposeOfTipForce) {
-  if (!fs::exists(leap_card())) GTEST_SKIP() << leap_card() << " not in this checkout";
   const auto start = std::chrono::steady_clock::now();
   auto model = leap_model();
   for (JointDescription& j : model->robot.joints) j.friction = 0.0;
@@ -405,7 +403,6 @@ TEST(LeapHandGraspTest, ServoTorqueIsJacobianTransposeOfTipForce) {
 // 1 kHz: after a 0.5 s settle (the servo springs sag to kp (q* - q) = -tau_g), every
 // fingertip pad centre stays within 1 mm of where it settled.
 TEST(LeapHandGraspTest, OpenHandKeepsItsPostureInFreeAir) {
-  if (!fs::exists(leap_card())) GTEST_SKIP() << leap_card() << " not in this checkout";
   const auto start = std::chrono::steady_clock::now();
   const auto model = leap_model();
   const HandCardSpec& card = model->card;
@@ -481,7 +478,6 @@ struct CardBreak {
 // Copies of the LEAP card, each broken in one place (its urdf made absolute so the copies
 // load from a temporary folder): each throws InputError naming the card file and the key.
 TEST(LeapHandGraspTest, BadHandCards) {
-  if (!fs::exists(leap_card())) GTEST_SKIP() << leap_card() << " not in this checkout";
   const fs::path dir = fs::path(GRIPLAB_BINARY_DIR) / "test_tmp" / "LeapHandGraspTest_BadHandCards";
   fs::remove_all(dir);
   fs::create_directories(dir);
