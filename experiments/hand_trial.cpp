@@ -24,7 +24,7 @@ class HandLift final {
         sensors_(in.sensors, dt_, fingers_, in.seed),
         window_(fingers_, static_cast<std::size_t>(std::max(1L, std::lround(in.scene.object.damage_window_s / dt_)))),
         q_pre_(scene_.to_hand_order(scene_.card().pre_grasp_posture_rad)),
-        T_W_B0_(scene_.initial_hand_pose_W()),
+        arm_(in.protocol.arm_waypoints), T_W_B0_(scene_.initial_hand_pose_W()),
         z0_object_(scene_.object_state().T_W_B.translation().z()),
         s_(static_cast<std::size_t>(fingers_), 0.0), s_touch_(s_), touching_(s_.size(), false),
         ideal_(s_.size()) {
@@ -63,6 +63,7 @@ class HandLift final {
   ForceWindow window_;
   Eigen::VectorXd q_pre_;
   std::vector<Eigen::VectorXd> delta_;  ///< per finger: delta_q_grasp on its joints only
+  ArmTrajectory arm_;
   Eigen::Isometry3d T_W_B0_;
   double z0_object_;
   int thumb_ = -1;
@@ -144,9 +145,7 @@ void HandLift::command(double in_phase_s) {
   Eigen::VectorXd q = q_pre_;
   for (int f = 0; f < fingers_; ++f) q += s_[static_cast<std::size_t>(f)] * delta_[static_cast<std::size_t>(f)];
   scene_.hand().set_joint_targets(q);
-  Eigen::Isometry3d T_W_B = T_W_B0_;
-  T_W_B.translation().z() += lift_offset_m(phase_, in_phase_s, pr_);
-  scene_.set_hand_target(T_W_B);
+  scene_.set_hand_target(hand_target_W(phase_, in_phase_s, pr_, arm_, T_W_B0_));
 }
 
 bool HandLift::after_step(long k) {
@@ -164,7 +163,7 @@ bool HandLift::after_step(long k) {
     return false;
   }
   const Eigen::Vector3d p_B = scene_.hand_pose_W().inverse() * scene_.object_state().T_W_B.translation();
-  slip_.update(phase_ == Phase::lift || phase_ == Phase::hold, phase_ == Phase::hold, p_B);
+  slip_.update(is_lifted(phase_), phase_ == Phase::hold, p_B);
   return true;
 }
 

@@ -31,7 +31,7 @@ class PinchLift final {
         policy_every_(steps_per_sample(1.0 / policy.period_s(), dt_)),
         controller_every_(steps_per_sample(1.0 / controller.period_s(), dt_)),
         trace_every_(steps_per_sample(in.protocol.trace_rate_Hz, dt_)),
-        T_W_H0_(scene_.initial_hand_pose_W()),
+        arm_(in.protocol.arm_waypoints), T_W_H0_(scene_.initial_hand_pose_W()),
         z0_object_(scene_.object_state().T_W_B.translation().z()) {
     policy_.reset();
     controller_.reset();
@@ -70,6 +70,7 @@ class PinchLift final {
   long policy_every_;
   long controller_every_;
   long trace_every_;
+  ArmTrajectory arm_;
   Eigen::Isometry3d T_W_H0_;
   double z0_object_;
 
@@ -135,9 +136,7 @@ void PinchLift::command(double in_phase_s) {
   if (pr_.pour_mass_kg > 0.0 && phase_ == Phase::hold) {
     scene_.set_object_mass(in_.scene.object.mass_kg + pour_.poured_kg(in_phase_s));
   }
-  Eigen::Isometry3d T_W_H = T_W_H0_;
-  T_W_H.translation().z() += lift_offset_m(phase_, in_phase_s, pr_);
-  scene_.set_hand_target(T_W_H);
+  scene_.set_hand_target(hand_target_W(phase_, in_phase_s, pr_, arm_, T_W_H0_));
   engine::FingerCommand cmd;
   switch (phase_) {
     case Phase::settle: cmd = {engine::FingerMode::open, 0.0}; break;
@@ -164,7 +163,7 @@ bool PinchLift::after_step(long k) {
   m_.peak_grip_N = std::max(m_.peak_grip_N, 0.5 * (mean_N[0] + mean_N[1]));
   m_.peak_contact_N = std::max({m_.peak_contact_N, mean_N[0], mean_N[1]});
   const Eigen::Vector3d p_H = scene_.hand_pose_W().inverse() * scene_.object_state().T_W_B.translation();
-  slip_.update(phase_ == Phase::lift || phase_ == Phase::hold, phase_ == Phase::hold, p_H);
+  slip_.update(is_lifted(phase_), phase_ == Phase::hold, p_H);
   return true;
 }
 

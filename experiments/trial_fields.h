@@ -136,6 +136,7 @@ void visit_trial_fields(V& v, TrialSettings& t) {
   v("protocol.lift_height_m", p.lift_height_m, {"m", ">= 0", "height the wrist rises on a cosine profile"});
   v("protocol.lift_s", p.lift_s, {"s", "> 0", "duration of the lift"});
   v("protocol.hold_s", p.hold_s, {"s", ">= 0", "duration of the hold after the lift (slip is judged here)"});
+  v("protocol.arm_waypoints", p.arm_waypoints, {"s, m, rad", "7 numbers per waypoint, t_s increasing", "transport after the lift: [t_s, x, y, z, roll, pitch, yaw] per waypoint, from the lifted pose (world axes)"});
   v("protocol.squeeze_rate_per_s", p.squeeze_rate_per_s, {"1/s", "(0, 100]", "articulated hands: rate of each finger's squeeze step along delta_q_grasp until contact"});
   v("protocol.squeeze_extra", p.squeeze_extra, {"1", "[0, 2]", "articulated hands: pre-computed squeeze depth past first contact, in delta_q_grasp steps"});
   v("protocol.pour_mass_kg", p.pour_mass_kg, {"kg", ">= 0", "mass poured into the object during the hold; 0 = none"});

@@ -21,6 +21,9 @@ struct KeyLister {
   void operator()(const std::string& k, std::filesystem::path& x, const KeyDoc& d) {
     add(k, "\"" + x.string() + "\"", d);
   }
+  void operator()(const std::string& k, std::vector<double>& x, const KeyDoc& d) {
+    add(k, ConfigValue{x, ""}.to_text(), d);
+  }
   void operator()(const std::string& k, Eigen::Vector3d& x, const KeyDoc& d) {
     add(k, "[" + format_number(x[0]) + ", " + format_number(x[1]) + ", " + format_number(x[2]) + "]", d);
   }
@@ -68,6 +71,13 @@ class ConfigReader {
   }
   void operator()(const std::string& k, std::filesystem::path& x, const KeyDoc&) {
     if (const ConfigValue* v = find(k)) x = text(k, *v);
+  }
+  void operator()(const std::string& k, std::vector<double>& x, const KeyDoc&) {
+    if (const ConfigValue* v = find(k)) {
+      const auto* list = std::get_if<std::vector<double>>(&v->value);
+      if (!list) bad(k, *v, "a list of numbers");
+      x = *list;
+    }
   }
   void operator()(const std::string& k, Eigen::Vector3d& x, const KeyDoc&) {
     if (const ConfigValue* v = find(k)) {

@@ -33,9 +33,10 @@ std::vector<std::string> TrialProtocol::validate(double time_step_s) const {
   c.require(max_sim_s > 0.0 && max_sim_s <= 1e6, "max_sim_s", max_sim_s, "must be in (0, 1e6]");
   c.require(max_steps >= 1.0 && max_steps <= 1e12, "max_steps", max_steps, "must be in [1, 1e12]");
   std::vector<std::string> problems = std::move(c).problems();
+  for (std::string& p : validate_arm_waypoints(arm_waypoints)) problems.push_back(std::move(p));
   const double longest = longest_trial_s();
   if (std::isfinite(longest) && longest > max_sim_s) {
-    problems.push_back("protocol: settle_s + close_timeout_s + squeeze_s + lift_s + hold_s = " +
+    problems.push_back("protocol: settle_s + close_timeout_s + squeeze_s + lift_s + transport + hold_s = " +
                        format_number(longest) + " s: more than protocol.max_sim_s = " +
                        format_number(max_sim_s) + " s (raise it to run longer trials)");
   } else if (std::isfinite(longest) && time_step_s > 0.0 && longest / time_step_s > max_steps) {
@@ -54,6 +55,7 @@ const char* phase_name(LiftPhase phase) {
     case LiftPhase::close: return "close";
     case LiftPhase::squeeze: return "squeeze";
     case LiftPhase::lift: return "lift";
+    case LiftPhase::transport: return "transport";
     case LiftPhase::hold: return "hold";
     case LiftPhase::done: return "done";
   }
@@ -64,7 +66,10 @@ LiftPhase next_timed_phase(LiftPhase phase, double in_phase_s, const TrialProtoc
   switch (phase) {
     case LiftPhase::settle: return in_phase_s >= p.settle_s ? LiftPhase::close : phase;
     case LiftPhase::squeeze: return in_phase_s >= p.squeeze_s ? LiftPhase::lift : phase;
-    case LiftPhase::lift: return in_phase_s >= p.lift_s ? LiftPhase::hold : phase;
+    case LiftPhase::lift:
+      if (in_phase_s < p.lift_s) return phase;
+      return p.transport_s() > 0.0 ? LiftPhase::transport : LiftPhase::hold;
+    case LiftPhase::transport: return in_phase_s >= p.transport_s() ? LiftPhase::hold : phase;
     case LiftPhase::hold: return in_phase_s >= p.hold_s ? LiftPhase::done : phase;
     case LiftPhase::close:
     case LiftPhase::done: return phase;
@@ -74,8 +79,17 @@ LiftPhase next_timed_phase(LiftPhase phase, double in_phase_s, const TrialProtoc
 
 double lift_offset_m(LiftPhase phase, double in_phase_s, const TrialProtocol& p) {
   if (phase == LiftPhase::lift) return p.lift_height_m * cosine_blend(in_phase_s / p.lift_s);
-  if (phase == LiftPhase::hold) return p.lift_height_m;
+  if (phase == LiftPhase::transport || phase == LiftPhase::hold) return p.lift_height_m;
   return 0.0;
+}
+
+Eigen::Isometry3d hand_target_W(LiftPhase phase, double in_phase_s, const TrialProtocol& p,
+                                const ArmTrajectory& arm, const Eigen::Isometry3d& T_W_H_start) {
+  Eigen::Isometry3d T_W_H = T_W_H_start;
+  T_W_H.translation().z() += lift_offset_m(phase, in_phase_s, p);
+  if (phase == LiftPhase::transport) return arm.pose_W(in_phase_s, T_W_H);
+  if (phase == LiftPhase::hold) return arm.pose_W(arm.duration_s(), T_W_H);
+  return T_W_H;
 }
 
 }  // namespace griplab::experiments

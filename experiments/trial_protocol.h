@@ -7,12 +7,18 @@
 //            until both pads touch (at most close_timeout_s)
 //   squeeze  the fingers push with the initial grip while the object still rests (squeeze_s)
 //   lift     the wrist rises `lift_height_m` on a smooth cosine profile           (lift_s)
+//   transport the arm follows `arm_waypoints` from the lifted pose (arm_trajectory.h);
+//            only when there are waypoints                       (the last waypoint's t_s)
 //   hold     the wrist stays still                                              (hold_s)
 //
 // The grip policy runs from `close` on. Slip is judged after the lift (during the hold):
 // sliding while the load builds up during the lift is part of the lift. Peak lift acceleration is
 // (pi^2 / 2) lift_height_m / lift_s^2 (0.062 m/s^2 with the defaults, 0.6 % of g), so a
 // grip that is 2 % above the Coulomb minimum also holds during the lift.
+
+#include "experiments/arm_trajectory.h"
+
+#include <Eigen/Geometry>
 
 #include <algorithm>
 #include <cmath>
@@ -45,6 +51,8 @@ struct TrialProtocol {
   /// touching finger's s over `squeeze_s`, a depth fixed before any benchmark runs.
   double squeeze_rate_per_s = 0.5;
   double squeeze_extra = 0.05;
+  /// The transport after the lift: 7 numbers per waypoint (arm_trajectory.h); empty = none.
+  std::vector<double> arm_waypoints;
   double trace_rate_Hz = 200.0;       ///< sample rate of `griplab trace` time series
   /// Bound on one trial's simulated time, settle + close_timeout + squeeze + lift + hold [s]:
   /// a longer protocol is refused, so that no file can make a trial run for days.
@@ -52,16 +60,25 @@ struct TrialProtocol {
   /// Bound on one trial's steps, that simulated time over world.time_step_s.
   double max_steps = 1e7;
 
+  /// Duration of the transport phase: the last waypoint's time, 0 without waypoints [s].
+  [[nodiscard]] double transport_s() const {
+    return arm_waypoints.size() >= kArmWaypointFields ? arm_waypoints[arm_waypoints.size() - kArmWaypointFields] : 0.0;
+  }
   /// The longest a trial can run, in simulated time [s].
   [[nodiscard]] double longest_trial_s() const {
-    return settle_s + close_timeout_s + squeeze_s + lift_s + hold_s;
+    return settle_s + close_timeout_s + squeeze_s + lift_s + transport_s() + hold_s;
   }
   /// Every bad field; `time_step_s` is the world's step, for the step bound.
   [[nodiscard]] std::vector<std::string> validate(double time_step_s) const;
 };
 
 /// The phases of a lift trial, in order (the header comment).
-enum class LiftPhase { settle, close, squeeze, lift, hold, done };
+enum class LiftPhase { settle, close, squeeze, lift, transport, hold, done };
+
+/// After the lift: the hand is carried (transport) or held.
+[[nodiscard]] inline bool is_lifted(LiftPhase phase) {
+  return phase == LiftPhase::lift || phase == LiftPhase::transport || phase == LiftPhase::hold;
+}
 
 [[nodiscard]] const char* phase_name(LiftPhase phase);
 
@@ -74,6 +91,13 @@ enum class LiftPhase { settle, close, squeeze, lift, hold, done };
 /// Height of the hand above its start, `in_phase_s` into `phase` [m]: a cosine profile of
 /// lift_height_m over lift_s, then held.
 [[nodiscard]] double lift_offset_m(LiftPhase phase, double in_phase_s, const TrialProtocol& protocol);
+
+/// The arm's target for the hand frame, `in_phase_s` into `phase`, from the hand's pose at the
+/// start of the trial: still until the lift, raised by lift_offset_m, carried along `arm`
+/// (built from protocol.arm_waypoints) in transport, at the path's end in the hold.
+[[nodiscard]] Eigen::Isometry3d hand_target_W(LiftPhase phase, double in_phase_s,
+                                              const TrialProtocol& protocol, const ArmTrajectory& arm,
+                                              const Eigen::Isometry3d& T_W_H_start);
 
 /// Smooth 0 -> 1 over [0, 1] with zero velocity at both ends (the lift and squeeze profiles).
 [[nodiscard]] inline double cosine_blend(double s) {
