@@ -36,9 +36,13 @@ werror=OFF
 [ "${CI:-}" = "true" ] && werror=ON
 # GRIPLAB_SANITIZE=ON builds with AddressSanitizer + UBSan and only the unit suites (give it
 # its own GRIPLAB_BUILD_DIR).
+# That build optimizes at -O1 (AddressSanitizer's documentation asks for -O1 or more for
+# reasonable speed): shorter to compile than -O3, with readable stack traces.
 sanitize=${GRIPLAB_SANITIZE:-OFF}
+optimize=()
+[ "$sanitize" = "ON" ] && optimize=(-DCMAKE_CXX_FLAGS_RELEASE="-O1 -DNDEBUG")
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DGRIPLAB_WERROR=$werror \
-  -DGRIPLAB_SANITIZE="$sanitize" -DGRIPLAB_UNIT_TESTS_ONLY="$sanitize" >/dev/null
+  -DGRIPLAB_SANITIZE="$sanitize" -DGRIPLAB_UNIT_TESTS_ONLY="$sanitize" "${optimize[@]}" >/dev/null
 cmake --build "$build" -j "$jobs"
 
 case "$mode" in
