@@ -258,6 +258,13 @@ const HandCardSpec& HandScene::card() const { return impl_->spec.hand->card; }
 ArticulatedHand& HandScene::hand() { return *impl_->hand; }
 const ArticulatedHand& HandScene::hand() const { return *impl_->hand; }
 Eigen::VectorXd HandScene::to_hand_order(const Eigen::VectorXd& q) const { return impl_->to_hand_order(q); }
+void HandScene::tip_contacts(int finger, std::vector<BodyContact>& out) const {
+  const Impl& s = *impl_;
+  s.check_finger(finger);
+  s.hand->link_contacts(s.tip_links[static_cast<std::size_t>(finger)], out);
+  std::erase_if(out, [&](const BodyContact& c) { return !(c.other == s.object); });
+}
+
 int HandScene::tip_link(int finger) const {
   impl_->check_finger(finger);
   return impl_->tip_links[static_cast<std::size_t>(finger)];

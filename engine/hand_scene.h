@@ -87,6 +87,9 @@ class HandScene final : public Scene {
   [[nodiscard]] Eigen::VectorXd to_hand_order(const Eigen::VectorXd& card_posture) const;
   /// Index of finger `finger`'s tip link in the hand.
   [[nodiscard]] int tip_link(int finger) const;
+  /// The contacts of finger `finger`'s tip link with the target after the last step, read from
+  /// the link's side (body_contact.h: normal and friction, world frame). `out` is refilled.
+  void tip_contacts(int finger, std::vector<BodyContact>& out) const;
 
  private:
   struct Impl;

@@ -11,6 +11,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace griplab::engine {
 
@@ -33,6 +34,9 @@ struct TrialMetrics {
   double lift_mm = 0.0;         ///< object height gain at the end of the trial
   double sim_s = 0.0;           ///< simulated time
   std::string invalid_reason;   ///< empty unless the simulation failed
+  /// The protocol's own measures, in the order of its experiment's measure keys (a hand
+  /// trial's hold checks, hand_trial.h); empty for protocols without any. NaN = not measured.
+  std::vector<double> measures;
 };
 
 /// The single label of SPEC §3 from the metrics (invalid if `invalid_reason` is not empty).

@@ -5,6 +5,7 @@
 #include "engine/prepared_mesh.h"
 #include "engine/random.h"
 #include "experiments/hand_card.h"
+#include "experiments/hold_checks.h"
 #include "experiments/number_format.h"
 #include "experiments/trial_keys.h"
 #include "policies/policy_registry.h"
@@ -14,6 +15,7 @@
 #include <cmath>
 #include <cstring>
 #include <iomanip>
+#include <limits>
 #include <set>
 #include <sstream>
 
@@ -154,6 +156,10 @@ Experiment::Experiment(ExperimentFile file) : file_(std::move(file)) {
     const ResolvedTrial r = resolve(g * file_.trials_per_group);
     prepare_mesh_of(r);
     prepare_hand_of(r);
+    if (!r.hand_card_file.empty()) measure_keys_ = kHoldCheckKeys;
+  }
+  for (const RandomDraw& d : file_.random) {
+    if (d.key == "hand.card") measure_keys_ = kHoldCheckKeys;
   }
   check_draw_supports();
 }
@@ -407,6 +413,8 @@ TrialRow Experiment::run_traced(std::uint64_t trial, const TraceSink& trace,
   } catch (const InputError& e) {
     row.metrics.invalid_reason = e.what();
   }
+  // Every row has the experiment's measure columns: NaN where its protocol has none.
+  row.metrics.measures.resize(measure_keys_.size(), std::numeric_limits<double>::quiet_NaN());
   row.outcome = engine::classify(row.metrics);
   row.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return row;

@@ -10,6 +10,7 @@
 #include "engine/hand_scene.h"
 #include "experiments/experiment_file.h"
 #include "experiments/hand_trial.h"
+#include "experiments/hold_checks.h"
 #include "experiments/key_info.h"
 #include "experiments/pinch_trial.h"
 #include "experiments/trial_fields.h"
@@ -54,6 +55,8 @@ class Experiment final : public TrialSource {
   [[nodiscard]] std::uint64_t master_seed() const override { return file_.seed; }
   [[nodiscard]] std::vector<std::string> parameter_keys() const override { return parameter_keys_; }
   [[nodiscard]] std::vector<std::string> swept_keys() const override { return swept_keys_; }
+  /// The hold checks (hold_checks.h) when any trial runs an articulated hand; none otherwise.
+  [[nodiscard]] std::vector<std::string> measure_keys() const override { return measure_keys_; }
   [[nodiscard]] TrialRow run(std::uint64_t trial) const override;
 
   /// Runs one trial and streams its time series to `trace`.
@@ -95,6 +98,7 @@ class Experiment final : public TrialSource {
   /// Each distinct articulated hand card, loaded once, by card file; like prepared_.
   std::map<std::filesystem::path, std::shared_ptr<const engine::HandModel>> hands_;
   std::vector<std::string> parameter_keys_;
+  std::vector<std::string> measure_keys_;
   std::vector<std::string> swept_keys_;
 };
 

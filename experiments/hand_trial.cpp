@@ -3,6 +3,7 @@
 #include "engine/input_error.h"
 #include "engine/tactile_pad.h"
 #include "experiments/force_window.h"
+#include "experiments/hold_checks.h"
 #include "experiments/slip_tracker.h"
 #include "experiments/step_loop.h"
 
@@ -76,6 +77,7 @@ class HandLift final {
   std::vector<engine::PadTotals> ideal_;
   std::vector<engine::TactileContact> contacts_;
   SlipTracker slip_;
+  HoldChecks hold_checks_;
   engine::TrialMetrics m_;
 };
 
@@ -164,6 +166,10 @@ bool HandLift::after_step(long k) {
   }
   const Eigen::Vector3d p_B = scene_.hand_pose_W().inverse() * scene_.object_state().T_W_B.translation();
   slip_.update(is_lifted(phase_), phase_ == Phase::hold, p_B);
+  if (phase_ == Phase::hold && scene_.time_s() - phase_start_s_ >= pr_.hold_s - kHoldCheckWindow_s) {
+    const engine::ObjectSpec& o = in_.scene.object;
+    hold_checks_.add(scene_, o.mass_kg, o.mu, in_.scene.world.gravity_z_m_s2);
+  }
   return true;
 }
 
@@ -199,6 +205,7 @@ void HandLift::finish() {
   const bool lost = touching_now < 2 || slip_.since_lift_m() > kHandLiftSlipLimit_m;
   m_.slipped = m_.invalid_reason.empty() &&
                (lost || slip_.since_hold_m() > in_.scene.object.slip_tolerance_m);
+  m_.measures = hold_checks_.measures();
   m_.damaged = in_.scene.object.damage == engine::DamageKind::normal_force &&
                m_.peak_contact_N > in_.scene.object.damage_threshold_N;
 }

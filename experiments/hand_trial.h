@@ -19,6 +19,7 @@
 // largest single fingertip, final_grip_N the mean at the end. Slipped: at the end fewer than
 // two fingertips touch, or the object moved in the palm frame by more than
 // object.slip_tolerance_m during the hold, or by more than 20 mm since the lift started.
+// Measures (TrialMetrics::measures): the static-hold checks of hold_checks.h.
 
 #include "engine/hand_scene.h"
 #include "engine/trial_outcome.h"

@@ -188,6 +188,9 @@ class RemoteTrials final : public TrialSource {
   [[nodiscard]] std::vector<std::string> swept_keys() const override {
     return local_.swept_keys();
   }
+  [[nodiscard]] std::vector<std::string> measure_keys() const override {
+    return local_.measure_keys();
+  }
   [[nodiscard]] TrialRow run(std::uint64_t trial) const override { return mailbox_.run(trial); }
 
  private:

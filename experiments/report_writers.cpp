@@ -67,6 +67,10 @@ void append_csv_row(std::string& out, const TrialRow& row, WallTime wall) {
     out += ',';
     append_number(out, value);
   }
+  for (const double value : m.measures) {
+    out += ',';
+    append_number(out, value);
+  }
   if (wall == WallTime::include) {
     out += ',';
     append_number(out, row.wall_s);
@@ -251,6 +255,7 @@ std::vector<std::string> trials_csv_columns(const StoreMeta& meta, WallTime wall
                            "peak_contact_N", "slip_mm", "lift_mm", "sim_s"}) {
     columns.emplace_back(name);
   }
+  columns.insert(columns.end(), meta.measure_keys.begin(), meta.measure_keys.end());
   if (wall == WallTime::include) columns.emplace_back("wall_s");
   columns.emplace_back("invalid_reason");
   return columns;
@@ -324,6 +329,10 @@ SweepSummary summarize(const ResultStore& store) {
     }
     if (row.outcome == engine::Outcome::invalid) return;
     for (std::size_t i = 0; i < kMetricNames.size(); ++i) g.metrics[i].add(metric_value(row.metrics, i));
+    g.measures.resize(row.metrics.measures.size());
+    for (std::size_t i = 0; i < g.measures.size(); ++i) {
+      if (!std::isnan(row.metrics.measures[i])) g.measures[i].add(row.metrics.measures[i]);
+    }
   });
   for (auto& [index, group] : groups) summary.groups.push_back(std::move(group));
   summary.comparisons = compare_policies(summary.groups);
@@ -348,6 +357,11 @@ void write_summary_json(const SweepSummary& summary, const RunContext& context,
     for (std::size_t i = 0; i < kMetricNames.size(); ++i) {
       const RunningStats& stats = g.metrics[i];
       metrics[std::string(kMetricNames[i])] = {
+          {"mean", stats.mean()}, {"std", stats.std()}, {"min", stats.min()}, {"max", stats.max()}};
+    }
+    for (std::size_t i = 0; i < g.measures.size() && i < summary.meta.measure_keys.size(); ++i) {
+      const RunningStats& stats = g.measures[i];
+      metrics[summary.meta.measure_keys[i]] = {
           {"mean", stats.mean()}, {"std", stats.std()}, {"min", stats.min()}, {"max", stats.max()}};
     }
     group["metrics"] = std::move(metrics);
@@ -398,6 +412,7 @@ void write_summary_markdown(const SweepSummary& summary, const RunContext& conte
                           "success [95 % CI]", "mean peak grip (N)"}) {
       columns.emplace_back(c);
     }
+    for (const std::string& key : meta.measure_keys) columns.push_back("max " + cell(key));
     append_table_header(out, columns);
     for (const GroupSummary& g : summary.groups) {
       if (g.object != object) continue;
@@ -409,6 +424,10 @@ void write_summary_markdown(const SweepSummary& summary, const RunContext& conte
       cells.push_back(rate_with_ci(g.success_rate(), g.success_ci95()));
       const double peak = g.metrics[0].mean();
       cells.push_back(std::isnan(peak) ? "–" : format("%.3f", peak));
+      for (std::size_t i = 0; i < meta.measure_keys.size(); ++i) {
+        const double worst = i < g.measures.size() && g.measures[i].count() > 0 ? g.measures[i].max() : NAN;
+        cells.push_back(std::isnan(worst) ? "–" : format("%.3g", worst));
+      }
       append_table_row(out, cells);
     }
   }

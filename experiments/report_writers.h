@@ -62,8 +62,8 @@ void write_file_atomically(const std::filesystem::path& target, std::string_view
 enum class WallTime { include, omit };
 
 /// The header of trials.csv: trial, group, seed, object, policy, the parameter keys, outcome,
-/// slipped, damaged, peak_grip_N, final_grip_N, peak_contact_N, slip_mm, lift_mm, sim_s,
-/// wall_s (unless omitted), invalid_reason.
+/// slipped, damaged, peak_grip_N, final_grip_N, peak_contact_N, slip_mm, lift_mm, sim_s, the
+/// measure keys, wall_s (unless omitted), invalid_reason.
 [[nodiscard]] std::vector<std::string> trials_csv_columns(const StoreMeta& meta, WallTime wall);
 
 /// Writes every stored trial as one CSV row (RFC 4180 quoting where needed), in trial order.
@@ -91,6 +91,7 @@ struct GroupSummary {
   std::uint64_t damaged = 0;
   std::uint64_t invalid = 0;
   std::array<RunningStats, kMetricNames.size()> metrics;  ///< over the non-invalid trials
+  std::vector<RunningStats> measures;  ///< per StoreMeta::measure_keys, over the trials measuring it
 
   /// held / trials (NaN without trials).
   [[nodiscard]] double success_rate() const;

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <sqlite3.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -21,6 +22,19 @@ constexpr std::string_view kFixedColumns =
     "trial, grp, seed, object, policy, outcome, slipped, damaged, peak_grip_N, final_grip_N, "
     "peak_contact_N, slip_mm, lift_mm, sim_s, wall_s, invalid_reason";
 constexpr int kFixedColumnCount = 16;
+
+std::string measure_column(std::size_t index) {
+  std::string name = "m";
+  name += std::to_string(index);
+  return name;
+}
+
+/// `name` as an SQL identifier in double quotes.
+std::string quoted_identifier(const std::string& name) {
+  std::string quoted = "\"";
+  for (const char c : name) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return quoted + "\"";
+}
 
 std::string parameter_column(std::size_t index) {
   std::string name = "p";  // (not "p" + to_string: GCC 12 -Wrestrict false positive)
@@ -172,10 +186,10 @@ struct ResultStore::Impl {
                       "AS seed, object, policy, outcome, slipped, damaged, peak_grip_N, "
                       "final_grip_N, peak_contact_N, slip_mm, lift_mm, sim_s, wall_s, invalid_reason";
     for (std::size_t i = 0; i < meta.parameter_keys.size(); ++i) {
-      std::string name = meta.parameter_keys[i];
-      std::string quoted;
-      for (const char c : name) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
-      sql += ", " + parameter_column(i) + " AS \"" + quoted + "\"";
+      sql += ", " + parameter_column(i) + " AS " + quoted_identifier(meta.parameter_keys[i]);
+    }
+    for (std::size_t i = 0; i < meta.measure_keys.size(); ++i) {
+      sql += ", " + measure_column(i) + " AS " + quoted_identifier(meta.measure_keys[i]);
     }
     return sql + " FROM trials";
   }
@@ -194,6 +208,7 @@ struct ResultStore::Impl {
     for (std::size_t i = 0; i < meta.parameter_keys.size(); ++i) {
       trials += ", " + parameter_column(i);
     }
+    for (std::size_t i = 0; i < meta.measure_keys.size(); ++i) trials += ", " + measure_column(i);
     trials += ")";
     exec("BEGIN");
     exec("CREATE TABLE meta(key TEXT PRIMARY KEY, value TEXT NOT NULL)");
@@ -207,6 +222,7 @@ struct ResultStore::Impl {
         {"trial_count", std::to_string(meta.trial_count)},
         {"parameter_keys", json_list(meta.parameter_keys)},
         {"swept_keys", json_list(meta.swept_keys)},
+        {"measure_keys", json_list(meta.measure_keys)},
         {"experiment_text", meta.experiment_text},
         {"shard_index", std::to_string(meta.shard_index)},
         {"shard_count", std::to_string(meta.shard_count)},
@@ -246,6 +262,10 @@ struct ResultStore::Impl {
       meta.trial_count = std::stoull(value("trial_count"));
       meta.parameter_keys = parse_json_list(value("parameter_keys"));
       meta.swept_keys = parse_json_list(value("swept_keys"));
+      // Stores written before measures existed have none.
+      const bool has_measures = std::any_of(rows.begin(), rows.end(),
+                                            [](const auto& r) { return r.first == "measure_keys"; });
+      if (has_measures) meta.measure_keys = parse_json_list(value("measure_keys"));
       meta.experiment_text = value("experiment_text");
       meta.shard_index = std::stoull(value("shard_index"));
       meta.shard_count = std::stoull(value("shard_count"));
@@ -266,6 +286,10 @@ struct ResultStore::Impl {
       columns += ", " + parameter_column(i);
       placeholders += ", ?";
     }
+    for (std::size_t i = 0; i < meta.measure_keys.size(); ++i) {
+      columns += ", " + measure_column(i);
+      placeholders += ", ?";
+    }
     insert = Statement(db, "INSERT INTO trials(" + columns + ") VALUES(" + placeholders + ")");
     select_rows = Statement(db, "SELECT " + columns + " FROM trials ORDER BY trial");
     select_trials = Statement(db, "SELECT trial FROM trials ORDER BY trial");
@@ -282,6 +306,11 @@ struct ResultStore::Impl {
       for (const auto& p : row.parameters) got += (got.empty() ? "" : ", ") + p.key;
       throw std::invalid_argument("trial " + std::to_string(row.trial) + ": parameters [" + got +
                                   "] differ from the experiment's keys " + json_list(keys));
+    }
+    if (!row.metrics.measures.empty() && row.metrics.measures.size() != meta.measure_keys.size()) {
+      throw std::invalid_argument("trial " + std::to_string(row.trial) + ": " +
+                                  std::to_string(row.metrics.measures.size()) +
+                                  " measures for the experiment's keys " + json_list(meta.measure_keys));
     }
   }
 
@@ -312,6 +341,7 @@ struct ResultStore::Impl {
       }
       ++column;
     }
+    for (const double value : m.measures) sqlite3_bind_double(s, column++, value);  // NaN: NULL
   }
 
   void read_row(sqlite3_stmt* s, TrialRow& row) const {
@@ -348,6 +378,10 @@ struct ResultStore::Impl {
       p.number = p.is_text ? 0.0 : column_number(s, column);
       p.text = p.is_text ? column_text(s, column) : std::string{};
     }
+    m.measures.resize(meta.measure_keys.size());
+    for (std::size_t i = 0; i < m.measures.size(); ++i) {
+      m.measures[i] = column_number(s, kFixedColumnCount + static_cast<int>(row.parameters.size() + i));
+    }
   }
 };
 
@@ -363,6 +397,7 @@ std::string experiment_mismatch(const StoreMeta& stored, const StoreMeta& wanted
   differs("trial count", std::to_string(stored.trial_count), std::to_string(wanted.trial_count));
   differs("parameter keys", json_list(stored.parameter_keys), json_list(wanted.parameter_keys));
   differs("swept keys", json_list(stored.swept_keys), json_list(wanted.swept_keys));
+  differs("measure keys", json_list(stored.measure_keys), json_list(wanted.measure_keys));
   if (stored.experiment_text != wanted.experiment_text) {
     if (!out.empty()) out += "; ";
     out += "resolved experiment text differs";

@@ -54,6 +54,7 @@ struct StoreMeta {
   std::uint64_t trial_count = 0;            ///< trials in the whole experiment (all shards)
   std::vector<std::string> parameter_keys;  ///< dotted names, in TrialRow::parameters order
   std::vector<std::string> swept_keys;      ///< the subset that defines a group
+  std::vector<std::string> measure_keys;    ///< TrialMetrics::measures names (columns m0, m1, ...)
   std::string experiment_text;              ///< the resolved experiment file
   std::uint64_t shard_index = 0;            ///< this store holds trials with index % count == index
   std::uint64_t shard_count = 1;

@@ -229,6 +229,7 @@ StoreMeta meta_of(const TrialSource& source, const RunOptions& options) {
   meta.trial_count = source.trial_count();
   meta.parameter_keys = source.parameter_keys();
   meta.swept_keys = source.swept_keys();
+  meta.measure_keys = source.measure_keys();
   meta.experiment_text = options.experiment_text;
   meta.shard_index = options.shard_index;
   meta.shard_count = options.shard_count;

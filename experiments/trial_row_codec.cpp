@@ -5,7 +5,7 @@
 namespace griplab::experiments {
 namespace {
 
-constexpr std::uint8_t kFormatVersion = 1;
+constexpr std::uint8_t kFormatVersion = 2;  // 2: measures after wall_s
 
 }  // namespace
 
@@ -94,6 +94,8 @@ void encode_trial_row(const TrialRow& row, ByteWriter& out) {
   out.f64(m.sim_s);
   out.text(m.invalid_reason);
   out.f64(row.wall_s);
+  out.u64(m.measures.size());
+  for (const double value : m.measures) out.f64(value);
 }
 
 TrialRow decode_trial_row(ByteReader& in) {
@@ -138,6 +140,13 @@ TrialRow decode_trial_row(ByteReader& in) {
   m.sim_s = in.f64();
   m.invalid_reason = in.text();
   row.wall_s = in.f64();
+  const std::uint64_t measures = in.u64();
+  if (measures > in.remaining() / 8) {
+    throw CodecError("trial row codec: " + std::to_string(measures) + " measures in " +
+                     std::to_string(in.remaining()) + " bytes");
+  }
+  m.measures.resize(static_cast<std::size_t>(measures));
+  for (double& value : m.measures) value = in.f64();
   return row;
 }
 

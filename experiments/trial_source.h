@@ -25,6 +25,9 @@ class TrialSource {
   [[nodiscard]] virtual std::vector<std::string> parameter_keys() const = 0;
   /// The subset of parameter_keys() that defines a group (grid axes), in the same order.
   [[nodiscard]] virtual std::vector<std::string> swept_keys() const = 0;
+  /// Names of the protocol's own measures, in the order of TrialMetrics::measures (columns
+  /// after sim_s in trials.csv); none by default.
+  [[nodiscard]] virtual std::vector<std::string> measure_keys() const { return {}; }
   /// Runs trial `trial` (0 <= trial < trial_count()) to completion.
   [[nodiscard]] virtual TrialRow run(std::uint64_t trial) const = 0;
 };

@@ -133,6 +133,32 @@ TEST(TrialsCsv, HeaderIsExactlyTheSpecColumns) {
   EXPECT_EQ(without.size() + 1, trials_csv_columns(test_meta(), WallTime::include).size());
 }
 
+TEST(TrialsCsv, MeasuresFollowTheMetrics) {
+  StoreMeta meta = test_meta();
+  meta.measure_keys = {"hold_force_balance", "hold_cone_ratio"};
+  const auto columns = trials_csv_columns(meta, WallTime::include);
+  const auto sim = std::find(columns.begin(), columns.end(), "sim_s");
+  ASSERT_NE(sim, columns.end());
+  EXPECT_EQ(*(sim + 1), "hold_force_balance");
+  EXPECT_EQ(*(sim + 2), "hold_cone_ratio");
+  EXPECT_EQ(*(sim + 3), "wall_s");
+  TempDir dir;
+  ResultStore store = ResultStore::create(dir.path() / ResultStore::kFileName, meta);
+  TrialRow row;
+  row.trial = 0;
+  row.parameters = {{"policy.K_L", false, 1.0, ""}, {"object.mu", false, 0.5, ""},
+                    {"object.mesh", true, 0.0, "m.obj"}};
+  row.metrics.measures = {2.5e-5, 0.75};
+  store.insert(row);
+  store.commit();
+  write_trials_csv(store, dir.path() / "trials.csv");
+  const auto rows = parse_csv(read_file(dir.path() / "trials.csv"));
+  ASSERT_EQ(rows.size(), 2u);
+  const auto at = static_cast<std::size_t>(sim - columns.begin());
+  EXPECT_EQ(rows[1][at + 1], "2.5e-05");
+  EXPECT_EQ(rows[1][at + 2], "0.75");
+}
+
 TEST(TrialsCsv, RowsReadBackExactly) {
   TempDir dir;
   ResultStore store = ResultStore::create(dir.path() / ResultStore::kFileName, test_meta());

@@ -31,6 +31,7 @@ StoreMeta test_meta() {
   meta.trial_count = 1000;
   meta.parameter_keys = {"policy.K_L", "object.mesh"};
   meta.swept_keys = {"policy.K_L"};
+  meta.measure_keys = {"hold_force_balance", "cone \"ratio\""};
   meta.experiment_text = "[policy]\nK_L = 1.0\n";
   meta.shard_index = 1;
   meta.shard_count = 3;
@@ -55,6 +56,7 @@ TrialRow test_row(std::uint64_t trial) {
   row.metrics.slip_mm = std::numeric_limits<double>::denorm_min();
   row.metrics.lift_mm = 1e300;
   row.metrics.sim_s = 2.5;
+  row.metrics.measures = {1e-5 * static_cast<double>(trial), -0.0};
   row.wall_s = 0.001 * static_cast<double>(trial);
   return row;
 }
@@ -87,6 +89,8 @@ void expect_same_row(const TrialRow& a, const TrialRow& b) {
   EXPECT_TRUE(same_bits(x.sim_s, y.sim_s));
   EXPECT_TRUE(same_bits(a.wall_s, b.wall_s));
   EXPECT_EQ(x.invalid_reason, y.invalid_reason);
+  ASSERT_EQ(x.measures.size(), y.measures.size());
+  for (std::size_t i = 0; i < x.measures.size(); ++i) EXPECT_TRUE(same_bits(x.measures[i], y.measures[i]));
 }
 
 TEST(ResultStore, RowsRoundTripBitForBit) {
@@ -113,6 +117,37 @@ TEST(ResultStore, RowsRoundTripBitForBit) {
   EXPECT_EQ(i, rows.size());
   EXPECT_EQ(store.row_count(), rows.size());
   EXPECT_EQ(store.finished_trials(), (std::vector<std::uint64_t>{1, 4, 7, 10}));
+}
+
+TEST(ResultStore, MeasuresAreNamedColumnsAndOldStoresHaveNone) {
+  TempDir dir;
+  const fs::path file = dir.path() / ResultStore::kFileName;
+  {
+    ResultStore store = ResultStore::create(file, test_meta());
+    store.insert(test_row(3));
+    TrialRow without = test_row(4);
+    without.metrics.measures.clear();  // an invalid row made by the runner: no measures
+    store.insert(without);
+    TrialRow wrong = test_row(5);
+    wrong.metrics.measures = {1.0};
+    EXPECT_THROW(store.insert(wrong), std::invalid_argument);
+    store.commit();
+  }
+  sqlite3* db = nullptr;
+  ASSERT_EQ(sqlite3_open(file.c_str(), &db), SQLITE_OK);
+  sqlite3_stmt* s = nullptr;
+  ASSERT_EQ(sqlite3_prepare_v2(db, "SELECT hold_force_balance, \"cone \"\"ratio\"\"\" FROM trials_named ORDER BY trial",
+                               -1, &s, nullptr), SQLITE_OK);
+  ASSERT_EQ(sqlite3_step(s), SQLITE_ROW);
+  EXPECT_EQ(sqlite3_column_double(s, 0), 1e-5 * 3.0);
+  ASSERT_EQ(sqlite3_step(s), SQLITE_ROW);
+  EXPECT_EQ(sqlite3_column_type(s, 0), SQLITE_NULL) << "no measures: NULL";
+  sqlite3_finalize(s);
+  // A store from before measures existed: no measure_keys in meta.
+  ASSERT_EQ(sqlite3_exec(db, "DELETE FROM meta WHERE key = 'measure_keys'", nullptr, nullptr, nullptr), SQLITE_OK);
+  sqlite3_close(db);
+  const ResultStore old = ResultStore::open(file);
+  EXPECT_TRUE(old.meta().measure_keys.empty());
 }
 
 TEST(ResultStore, NanReadsBackAsNan) {

@@ -32,6 +32,7 @@ TrialRow full_row() {
   row.metrics.lift_mm = -1e300;
   row.metrics.sim_s = 0.1;
   row.metrics.invalid_reason = "exception: bad mesh";
+  row.metrics.measures = {2.5e-5, std::numeric_limits<double>::quiet_NaN(), -0.0};
   row.wall_s = 0.123456789;
   return row;
 }
@@ -64,6 +65,10 @@ TEST(TrialRowCodec, RoundTripKeepsEveryFieldBitForBit) {
   EXPECT_EQ(bits(b.metrics.sim_s), bits(a.metrics.sim_s));
   EXPECT_EQ(b.metrics.invalid_reason, a.metrics.invalid_reason);
   EXPECT_EQ(bits(b.wall_s), bits(a.wall_s));
+  ASSERT_EQ(b.metrics.measures.size(), a.metrics.measures.size());
+  for (std::size_t i = 0; i < a.metrics.measures.size(); ++i) {
+    EXPECT_EQ(bits(b.metrics.measures[i]), bits(a.metrics.measures[i]));
+  }
   // Encoding is a function of the row: the decoded row encodes to the same bytes.
   EXPECT_EQ(encode_trial_row(b), encode_trial_row(a));
 }
@@ -115,7 +120,7 @@ TEST(TrialRowCodec, BadVersionOutcomeOrBoolIsAnError) {
   // outcome(1) slipped(1) ...
   constexpr std::size_t kOutcome = 1 + 24 + 16 + 8;
   std::vector<std::uint8_t> bad = good;
-  bad[0] = 2;
+  bad[0] = 1;  // version 1 had no measures
   EXPECT_THROW((void)decode_trial_row(bad), CodecError);
   bad = good;
   bad[kOutcome] = 4;
@@ -126,6 +131,12 @@ TEST(TrialRowCodec, BadVersionOutcomeOrBoolIsAnError) {
 }
 
 TEST(TrialRowCodec, HugeLengthsAreRejectedWithoutAllocating) {
+  {
+    // The measure count is the last 8 bytes of a row without measures.
+    std::vector<std::uint8_t> bytes = encode_trial_row(TrialRow{});
+    for (std::size_t i = bytes.size() - 8; i < bytes.size(); ++i) bytes[i] = 0xff;
+    EXPECT_THROW((void)decode_trial_row(bytes), CodecError);
+  }
   std::vector<std::uint8_t> bytes = encode_trial_row(TrialRow{});
   constexpr std::size_t kParameterCount = 1 + 24 + 16;
   for (std::size_t i = 0; i < 8; ++i) bytes[kParameterCount + i] = 0xff;

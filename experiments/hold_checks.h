@@ -1,0 +1,38 @@
+#pragma once
+// The static-hold checks of an articulated-hand trial, its measures (TrialMetrics::measures,
+// in the order of kHoldCheckKeys), taken at every step of the last kHoldCheckWindow_s of the
+// hold (the whole hold if it is shorter), from the ideal fingertip contacts:
+//
+//   hold_force_balance  the largest |sum_tips f_on_object + m g| / (m g): a held, still object
+//                       is carried by its fingertips alone, so their forces sum to its weight
+//                       (1 when nothing holds it);
+//   hold_cone_ratio     the largest |f_t| / (mu N) over the fingertip contact points: at most 1
+//                       under Coulomb friction, 1 while a contact slides.
+//
+// NaN when the trial never reached that part of the hold.
+
+#include "engine/hand_scene.h"
+
+#include <string>
+#include <vector>
+
+namespace griplab::experiments {
+
+inline const std::vector<std::string> kHoldCheckKeys = {"hold_force_balance", "hold_cone_ratio"};
+inline constexpr double kHoldCheckWindow_s = 0.5;
+
+class HoldChecks {
+ public:
+  /// Adds the state after the last step of `scene` to the checks.
+  void add(const engine::HandScene& scene, double object_mass_kg, double mu, double gravity_z_m_s2);
+  /// The measures, in kHoldCheckKeys order.
+  [[nodiscard]] std::vector<double> measures() const;
+
+ private:
+  bool measured_ = false;
+  double worst_balance_ = 0.0;
+  double worst_cone_ = 0.0;
+  std::vector<engine::BodyContact> contacts_;
+};
+
+}  // namespace griplab::experiments
