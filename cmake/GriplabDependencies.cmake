@@ -8,6 +8,8 @@ find_package(assimp REQUIRED)
 # URDF robot descriptions (engine/robot/); TinyXML (urdfdom's own XML parser) reads the joints
 # in file order, which urdfdom keeps only in name-sorted maps.
 find_package(urdfdom REQUIRED)
+# Distance queries between objects (engine/object_geometry.h); FCL brings libccd.
+find_package(fcl REQUIRED)
 pkg_check_modules(TINYXML REQUIRED IMPORTED_TARGET tinyxml)
 find_package(tomlplusplus QUIET)
 if(NOT TARGET tomlplusplus::tomlplusplus)

@@ -5,7 +5,7 @@ target_include_directories(griplab_engine PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(griplab_engine
   PUBLIC Eigen3::Eigen
   PRIVATE PkgConfig::BULLET64 ${GRIPLAB_HACD_LIB} assimp::assimp
-          urdfdom::urdfdom_model PkgConfig::TINYXML)
+          urdfdom::urdfdom_model PkgConfig::TINYXML fcl)
 # Bullet's headers must be compiled with the same precision as the library.
 target_compile_definitions(griplab_engine PRIVATE BT_USE_DOUBLE_PRECISION)
 griplab_warnings(griplab_engine)

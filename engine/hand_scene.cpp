@@ -5,6 +5,7 @@
 #include "engine/input_error.h"
 #include "engine/robot/bullet_convert.h"
 #include "engine/robot/multibody_world_internal.h"
+#include "engine/scene_placement.h"
 #include "engine/table_placement.h"
 
 #include <algorithm>
@@ -38,17 +39,29 @@ std::vector<std::string> HandSceneSpec::validate() const {
   scene.require(std::isfinite(object_yaw_rad), "object_yaw_rad", object_yaw_rad, "must be finite");
   scene.require(grasp_height_m == -1.0 || grasp_height_m > 0.0, "grasp_height_m", grasp_height_m,
                 "must be -1 (the centre of mass) or > 0");
+  scene.non_negative("placement_margin_m", placement_margin_m);
+  scene.non_negative("keep_out_radius_m", keep_out_radius_m);
   for (auto& p : std::move(scene).problems()) problems.push_back(p);
+  for (const ObjectSpec& o : others) {
+    for (auto& p : o.validate()) problems.push_back("scene.other_objects \"" + o.name + "\": " + p);
+  }
+  if (others.size() > kMaxOtherObjects) {
+    problems.push_back("scene.other_objects: " + std::to_string(others.size()) + " objects: at most " +
+                       std::to_string(kMaxOtherObjects));
+  }
   return problems;
 }
 
 struct HandScene::Impl {
   HandSceneSpec spec;
   BulletObjectShape object_shape;  // outlives the world that holds its body
+  std::vector<BulletObjectShape> other_shapes;  // likewise, for the other objects
   MultibodyWorld world;
   std::unique_ptr<ArticulatedHand> hand;
   BodyId object;
   btRigidBody* object_body = nullptr;
+  std::vector<btRigidBody*> other_bodies;
+  std::vector<BodyId> other_ids;
   Eigen::Vector3d object_base_inertia = Eigen::Vector3d::Ones();
   Eigen::Vector3d pending_force_W = Eigen::Vector3d::Zero();
   Eigen::Isometry3d initial_T_W_B = Eigen::Isometry3d::Identity();
@@ -62,22 +75,61 @@ struct HandScene::Impl {
     build_hand();
   }
 
-  void build_object() {
-    const ObjectSpec& o = spec.object;
-    object_shape = build_object_shape(o, spec.world.contact_margin_m);
-    const TablePlacement placed = place_on_table(object_shape, spec.object_yaw_rad);
+  /// Adds a dynamic rigid body for `o` with `shape` at `placed`, friction o.mu_table with the
+  /// table.
+  std::pair<BodyId, btRigidBody*> add_rigid_object(const ObjectSpec& o, const BulletObjectShape& shape,
+                                                   const TablePlacement& placed) {
     MultibodyWorld::Impl& w = world.internals();
-    object_base_inertia = object_shape.principal_inertia_kgm2;
-    btRigidBody::btRigidBodyConstructionInfo info(o.mass_kg, nullptr, object_shape.compound.get(),
-                                                  bt::to_bt(object_base_inertia));
+    btRigidBody::btRigidBodyConstructionInfo info(o.mass_kg, nullptr, shape.compound.get(),
+                                                  bt::to_bt(shape.principal_inertia_kgm2));
     info.m_startWorldTransform = bt::to_bt(placed.T_W_B);
     w.rigid_bodies.push_back(std::make_unique<btRigidBody>(info));
-    object_body = w.rigid_bodies.back().get();
-    object_body->setActivationState(DISABLE_DEACTIVATION);
-    object_body->setRestitution(o.restitution);
-    w.world->addRigidBody(object_body);
-    object = w.register_body(object_body);
-    world.set_pair_friction(object, world.table(), o.mu_table);
+    btRigidBody* body = w.rigid_bodies.back().get();
+    body->setActivationState(DISABLE_DEACTIVATION);
+    body->setRestitution(o.restitution);
+    w.world->addRigidBody(body);
+    const BodyId id = w.register_body(body);
+    world.set_pair_friction(id, world.table(), o.mu_table);
+    return {id, body};
+  }
+
+  void build_object() {
+    object_shape = build_object_shape(spec.object, spec.world.contact_margin_m);
+    object_base_inertia = object_shape.principal_inertia_kgm2;
+    const TablePlacement placed = place_on_table(object_shape, spec.object_yaw_rad);
+    std::tie(object, object_body) = add_rigid_object(spec.object, object_shape, placed);
+    build_others(placed);
+  }
+
+  /// The other objects (scene_placement.h); an object-object pair takes the smaller of the
+  /// two objects' mu_table.
+  void build_others(const TablePlacement& target) {
+    if (spec.others.empty()) return;
+    std::vector<DistanceGeometry> geometry;
+    geometry.reserve(spec.others.size());
+    for (const ObjectSpec& o : spec.others) {
+      other_shapes.push_back(build_object_shape(o, spec.world.contact_margin_m));
+      geometry.emplace_back(o);
+    }
+    std::vector<PlaceableObject> placeable;
+    for (std::size_t i = 0; i < spec.others.size(); ++i) {
+      placeable.push_back({&other_shapes[i], &geometry[i], spec.others[i].name});
+    }
+    const std::vector<TablePlacement> placed =
+        place_around(target, DistanceGeometry(spec.object), placeable,
+                     {spec.placement_margin_m, spec.keep_out_radius_m, spec.placement_seed});
+    std::vector<BodyId> ids{object};
+    std::vector<double> mu_table{spec.object.mu_table};
+    for (std::size_t i = 0; i < placed.size(); ++i) {
+      const auto [id, body] = add_rigid_object(spec.others[i], other_shapes[i], placed[i]);
+      for (std::size_t j = 0; j < ids.size(); ++j) {
+        world.set_pair_friction(id, ids[j], std::min(spec.others[i].mu_table, mu_table[j]));
+      }
+      ids.push_back(id);
+      mu_table.push_back(spec.others[i].mu_table);
+      other_bodies.push_back(body);
+      other_ids.push_back(id);
+    }
   }
 
   /// The palm pose of the top pre-grasp (header comment), from the pre-grasp posture's pads.
@@ -137,6 +189,9 @@ struct HandScene::Impl {
     hand->set_flange_target(initial_T_W_B * m.card.T_B_S);
     for (int link = 0; link < hand->num_links(); ++link) {
       world.set_pair_friction(hand->link_body(link), object, spec.object.mu);
+      for (std::size_t i = 0; i < other_ids.size(); ++i) {
+        world.set_pair_friction(hand->link_body(link), other_ids[i], spec.others[i].mu);
+      }
     }
   }
 
@@ -209,14 +264,19 @@ Eigen::Isometry3d HandScene::tactile_pose_W(int sensor) const {
 
 Wrench HandScene::wrist_wrench() const { return impl_->hand->wrist_wrench(); }
 
-BodyState HandScene::object_state() const {
-  const btRigidBody* b = impl_->object_body;
+namespace {
+
+BodyState state_of(const btRigidBody& b) {
   BodyState st;
-  st.T_W_B = bt::to_eigen(b->getWorldTransform());
-  st.v_W = bt::to_eigen(b->getLinearVelocity());
-  st.w_W = bt::to_eigen(b->getAngularVelocity());
+  st.T_W_B = bt::to_eigen(b.getWorldTransform());
+  st.v_W = bt::to_eigen(b.getLinearVelocity());
+  st.w_W = bt::to_eigen(b.getAngularVelocity());
   return st;
 }
+
+}  // namespace
+
+BodyState HandScene::object_state() const { return state_of(*impl_->object_body); }
 
 void HandScene::set_object_mass(double mass_kg) {
   Impl& s = *impl_;
@@ -263,6 +323,23 @@ void HandScene::tip_contacts(int finger, std::vector<BodyContact>& out) const {
   s.check_finger(finger);
   s.hand->link_contacts(s.tip_links[static_cast<std::size_t>(finger)], out);
   std::erase_if(out, [&](const BodyContact& c) { return !(c.other == s.object); });
+}
+
+int HandScene::other_object_count() const { return static_cast<int>(impl_->other_bodies.size()); }
+
+BodyState HandScene::other_object_state(int i) const {
+  const Impl& s = *impl_;
+  if (i < 0 || i >= other_object_count()) throw std::invalid_argument("HandScene: no other object " + std::to_string(i));
+  return state_of(*s.other_bodies[static_cast<std::size_t>(i)]);
+}
+
+Eigen::Isometry3d HandScene::object_shape_pose_W() const {
+  return object_state().T_W_B * impl_->object_shape.T_O_B.inverse();
+}
+
+Eigen::Isometry3d HandScene::other_object_shape_pose_W(int i) const {
+  const BodyState s = other_object_state(i);
+  return s.T_W_B * impl_->other_shapes[static_cast<std::size_t>(i)].T_O_B.inverse();
 }
 
 int HandScene::tip_link(int finger) const {

@@ -48,12 +48,18 @@ struct HandSceneSpec {
   std::shared_ptr<const HandModel> hand;
   double object_yaw_rad = 0.0;
   double grasp_height_m = -1.0;  ///< grasp centre above the table; -1 = centre of mass
+  /// Other objects on the table, placed around the target (scene_placement.h).
+  std::vector<ObjectSpec> others;
+  double placement_margin_m = 0.01;    ///< least surface distance between placed objects
+  double keep_out_radius_m = 0.12;     ///< no other object within this of the target's axis
+  std::uint64_t placement_seed = 0;    ///< the others' yaws and spiral start
 
   [[nodiscard]] std::vector<std::string> validate() const;
 };
 
 inline constexpr double kMinGraspHeight_m = 0.03;
 inline constexpr double kHandTableMu = 0.5;
+inline constexpr std::size_t kMaxOtherObjects = 64;
 
 class HandScene final : public Scene {
  public:
@@ -85,6 +91,14 @@ class HandScene final : public Scene {
   [[nodiscard]] const ArticulatedHand& hand() const;
   /// A card posture (in the card's joint order) in the hand's joint order.
   [[nodiscard]] Eigen::VectorXd to_hand_order(const Eigen::VectorXd& card_posture) const;
+  /// The other objects, in HandSceneSpec::others order.
+  [[nodiscard]] int other_object_count() const;
+  [[nodiscard]] BodyState other_object_state(int i) const;
+  /// Pose of the target's shape frame O.
+  [[nodiscard]] Eigen::Isometry3d object_shape_pose_W() const;
+  /// Pose of other object i's shape frame O (object_spec.h: the mesh file's frame, or the
+  /// primitive's centre), for geometry queries (distance_geometry.h).
+  [[nodiscard]] Eigen::Isometry3d other_object_shape_pose_W(int i) const;
   /// Index of finger `finger`'s tip link in the hand.
   [[nodiscard]] int tip_link(int finger) const;
   /// The contacts of finger `finger`'s tip link with the target after the last step, read from

@@ -1,5 +1,6 @@
 #include "experiments/experiment.h"
 
+#include "engine/field_check.h"
 #include "engine/input_error.h"
 #include "engine/object_check.h"
 #include "engine/prepared_mesh.h"
@@ -23,6 +24,8 @@ namespace griplab::experiments {
 namespace {
 
 constexpr std::uint64_t kDrawStream = 0x5EED0F0B1EC75ULL;
+/// The stream of a trial's scene placement (the other objects' yaws and places).
+constexpr std::uint64_t kPlacementStream = 0x91ACE5CE7EULL;
 
 std::size_t edit_distance(std::string_view a, std::string_view b) {
   std::vector<std::size_t> row(b.size() + 1);
@@ -152,12 +155,15 @@ Experiment::Experiment(ExperimentFile file) : file_(std::move(file)) {
     }
   }
   // Resolve the first trial of every group: every key, type and range is checked up front.
+  bool with_others = false;
   for (std::uint64_t g = 0; g < file_.group_count(); ++g) {
     const ResolvedTrial r = resolve(g * file_.trials_per_group);
     prepare_mesh_of(r);
     prepare_hand_of(r);
-    if (!r.hand_card_file.empty()) measure_keys_ = kHoldCheckKeys;
+    if (!r.hand_card_file.empty() && measure_keys_.empty()) measure_keys_ = kHoldCheckKeys;
+    if (!r.other_objects.empty()) with_others = true;
   }
+  if (with_others) measure_keys_.push_back(kOthersMovedKey);
   for (const RandomDraw& d : file_.random) {
     if (d.key == "hand.card") measure_keys_ = kHoldCheckKeys;
   }
@@ -184,7 +190,11 @@ void Experiment::check_draw_supports() const {
 }
 
 void Experiment::prepare_mesh_of(const ResolvedTrial& r) {
-  const engine::ObjectSpec& o = r.inputs.scene.object;
+  prepare_mesh(r.inputs.scene.object, r.inputs.scene.world.contact_margin_m);
+  for (const engine::ObjectSpec& o : r.other_objects) prepare_mesh(o, r.inputs.scene.world.contact_margin_m);
+}
+
+void Experiment::prepare_mesh(const engine::ObjectSpec& o, double contact_margin_m) {
   if (o.shape != engine::ShapeKind::mesh) return;
   const std::string key = engine::prepared_mesh_key(o);
   if (prepared_.count(key)) return;
@@ -192,7 +202,7 @@ void Experiment::prepare_mesh_of(const ResolvedTrial& r) {
   try {
     engine::ObjectSpec with_mesh = o;
     with_mesh.prepared_mesh = engine::prepare_mesh(o);
-    s = engine::check_object(with_mesh, r.inputs.scene.world.contact_margin_m);
+    s = engine::check_object(with_mesh, contact_margin_m);
     prepared_.emplace(key, with_mesh.prepared_mesh);
   } catch (const InputError& e) {
     throw InputError(file_.path.string() + ": object.mesh = \"" + o.mesh_file.string() +
@@ -205,6 +215,28 @@ void Experiment::prepare_mesh_of(const ResolvedTrial& r) {
        << " mm, " << 1e6 * s.volume_m3 << " cm^3, " << s.collision_parts
        << (s.collision_parts == 1 ? " hull" : " hulls");
   mesh_lines_.push_back(line.str());
+}
+
+std::vector<engine::ObjectSpec> Experiment::resolve_other_objects(const ConfigValue& value) const {
+  std::vector<engine::ObjectSpec> out;
+  std::stringstream names(std::get<std::string>(value.value));
+  for (std::string name; std::getline(names, name, ',');) {
+    name.erase(0, name.find_first_not_of(' '));
+    name.erase(name.find_last_not_of(' ') + 1);
+    if (name.empty()) continue;
+    const std::filesystem::path path = card_path(name);
+    if (!std::filesystem::is_regular_file(path)) {
+      throw InputError(value.origin + ": scene.other_objects: \"" + name + "\": no card " +
+                       path.string() + " (see `griplab list objects`)");
+    }
+    FlatConfig card = load_flat_toml(path, "object.");
+    card.emplace("object.name", ConfigValue{name, path.string()});
+    TrialSettings settings;
+    (void)read_trial_settings(card, settings);
+    if (card.count("object.mesh")) settings.scene.object.shape = engine::ShapeKind::mesh;
+    out.push_back(settings.scene.object);
+  }
+  return out;
 }
 
 void Experiment::prepare_hand_of(const ResolvedTrial& r) {
@@ -331,13 +363,29 @@ ResolvedTrial Experiment::resolve_at(std::uint64_t trial, const DrawEnd& end) co
     r.policy_params["grip_N"] =
         t.grip.coulomb_factor * t.scene.object.mass_kg * g / (2.0 * t.scene.object.mu);
   }
-  if (t.scene.object.shape == engine::ShapeKind::mesh) {
-    // The mesh loaded and decomposed once, when the experiment was checked.
-    const auto it = prepared_.find(engine::prepared_mesh_key(t.scene.object));
-    if (it != prepared_.end()) t.scene.object.prepared_mesh = it->second;
+  if (const auto others = cfg.find("scene.other_objects"); others != cfg.end() && !t.other_objects.empty()) {
+    if (r.hand_card_file.empty()) {
+      throw InputError(others->second.origin + ": scene.other_objects: several objects on the table "
+                       "need an articulated hand (hand.card = leap_hand)");
+    }
+    r.other_objects = resolve_other_objects(others->second);
   }
+  r.placement_margin_m = t.placement_margin_m;
+  r.keep_out_radius_m = t.keep_out_radius_m;
+  // Meshes loaded and decomposed once, when the experiment was checked.
+  const auto attach_prepared = [&](engine::ObjectSpec& o) {
+    if (o.shape != engine::ShapeKind::mesh) return;
+    const auto it = prepared_.find(engine::prepared_mesh_key(o));
+    if (it != prepared_.end()) o.prepared_mesh = it->second;
+  };
+  attach_prepared(t.scene.object);
+  for (engine::ObjectSpec& o : r.other_objects) attach_prepared(o);
   std::vector<std::string> problems = t.scene.validate();
   for (auto& p : t.grip.validate()) problems.push_back(p);
+  engine::FieldCheck placement("scene");
+  placement.non_negative("placement_margin_m", t.placement_margin_m);
+  placement.non_negative("keep_out_radius_m", t.keep_out_radius_m);
+  for (auto& p : std::move(placement).problems()) problems.push_back(p);
   for (auto& p : t.protocol.validate(t.scene.world.time_step_s)) problems.push_back(p);
   for (auto& p : t.sensors.validate()) problems.push_back(p);
   if (!problems.empty()) throw InputError(file_.path.string() + ": " + join(problems, "; "));
@@ -376,6 +424,10 @@ HandTrialInputs hand_trial_inputs(const ResolvedTrial& r) {
   h.scene.hand = r.hand_model;
   h.scene.object_yaw_rad = r.inputs.scene.object_yaw_rad;
   h.scene.grasp_height_m = r.inputs.scene.grasp_height_m;
+  h.scene.others = r.other_objects;
+  h.scene.placement_margin_m = r.placement_margin_m;
+  h.scene.keep_out_radius_m = r.keep_out_radius_m;
+  h.scene.placement_seed = engine::splitmix64(r.inputs.seed ^ kPlacementStream);
   h.protocol = r.inputs.protocol;
   h.sensors = r.inputs.sensors;
   h.seed = r.inputs.seed;

@@ -42,6 +42,10 @@ struct ResolvedTrial {
   std::filesystem::path hand_card_file;
   /// That hand, loaded once per run; null for the pinch gripper.
   std::shared_ptr<const engine::HandModel> hand_model;
+  /// Articulated hands: the other objects on the table (scene.other_objects) and their placement.
+  std::vector<engine::ObjectSpec> other_objects;
+  double placement_margin_m = 0.01;
+  double keep_out_radius_m = 0.12;
   std::uint64_t group = 0;
 };
 
@@ -83,6 +87,9 @@ class Experiment final : public TrialSource {
   /// Loads, validates and decomposes the trial's mesh object, once per distinct mesh.
   /// Throws InputError.
   void prepare_mesh_of(const ResolvedTrial& r);
+  void prepare_mesh(const engine::ObjectSpec& o, double contact_margin_m);
+  /// The object cards named by scene.other_objects (`value`), each read as object.card is.
+  [[nodiscard]] std::vector<engine::ObjectSpec> resolve_other_objects(const ConfigValue& value) const;
   /// Applies hand.card: a parallel jaw's card fills the hand.* keys left open; an articulated
   /// hand's card is named in `r` (with its model, once prepare_hand_of has loaded it).
   void apply_hand_card(FlatConfig& cfg, ResolvedTrial& r) const;

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace griplab::experiments {
 namespace {
@@ -43,8 +44,26 @@ class HandLift final {
  private:
   void build_finger_directions();
   void enter(Phase next) {
+    if (phase_ == Phase::settle && next != Phase::settle) record_others();
     phase_ = next;
     phase_start_s_ = scene_.time_s();
+  }
+  /// Where the other objects rest once the scene has settled.
+  void record_others() {
+    others_settled_W_.clear();
+    for (int i = 0; i < scene_.other_object_count(); ++i) {
+      others_settled_W_.push_back(scene_.other_object_state(i).T_W_B.translation());
+    }
+  }
+  /// The largest displacement of any other object since it settled [mm]; NaN before that.
+  [[nodiscard]] double others_moved_mm() const {
+    if (others_settled_W_.empty()) return std::numeric_limits<double>::quiet_NaN();
+    double worst_m = 0.0;
+    for (int i = 0; i < scene_.other_object_count(); ++i) {
+      const Eigen::Vector3d p_W = scene_.other_object_state(i).T_W_B.translation();
+      worst_m = std::max(worst_m, (p_W - others_settled_W_[static_cast<std::size_t>(i)]).norm());
+    }
+    return 1e3 * worst_m;
   }
   void advance_phase();
   void command(double in_phase_s);
@@ -78,6 +97,7 @@ class HandLift final {
   std::vector<engine::TactileContact> contacts_;
   SlipTracker slip_;
   HoldChecks hold_checks_;
+  std::vector<Eigen::Vector3d> others_settled_W_;
   engine::TrialMetrics m_;
 };
 
@@ -206,6 +226,7 @@ void HandLift::finish() {
   m_.slipped = m_.invalid_reason.empty() &&
                (lost || slip_.since_hold_m() > in_.scene.object.slip_tolerance_m);
   m_.measures = hold_checks_.measures();
+  if (scene_.other_object_count() > 0) m_.measures.push_back(others_moved_mm());
   m_.damaged = in_.scene.object.damage == engine::DamageKind::normal_force &&
                m_.peak_contact_N > in_.scene.object.damage_threshold_N;
 }

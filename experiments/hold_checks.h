@@ -20,6 +20,9 @@ namespace griplab::experiments {
 
 inline const std::vector<std::string> kHoldCheckKeys = {"hold_force_balance", "hold_cone_ratio"};
 inline constexpr double kHoldCheckWindow_s = 0.5;
+/// With other objects on the table: the largest displacement of any of them between the end
+/// of the settle and the end of the trial [mm] (the measure after the hold checks).
+inline constexpr const char* kOthersMovedKey = "others_moved_mm";
 
 class HoldChecks {
  public:

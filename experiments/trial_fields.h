@@ -50,6 +50,11 @@ struct TrialSettings {
   GripSettings grip;
   std::string object_card;   ///< name of the object card the object came from, if any
   std::string hand_card;     ///< name of the hand card, if any
+  /// Articulated hands: object cards placed around the target (engine/scene_placement.h),
+  /// comma-separated, and their placement.
+  std::string other_objects;
+  double placement_margin_m = 0.01;
+  double keep_out_radius_m = 0.12;
   std::string policy = "open_loop";
   std::string force_controller = "ideal";
 };
@@ -126,6 +131,9 @@ void visit_trial_fields(V& v, TrialSettings& t) {
 
   v("scene.object_yaw_rad", t.scene.object_yaw_rad, {"rad", "finite", "initial rotation of the object about world z"});
   v("scene.grasp_height_m", t.scene.grasp_height_m, {"m", "-1 or > 0", "height of the grasp axis above the table; -1 = from object.grasp_at"});
+  v("scene.other_objects", t.other_objects, {"", "object card names, comma-separated", "articulated hands: other objects placed on the table around the target; \"\" = none"});
+  v("scene.placement_margin_m", t.placement_margin_m, {"m", ">= 0", "least surface distance (FCL) between the placed objects"});
+  v("scene.keep_out_radius_m", t.keep_out_radius_m, {"m", ">= 0", "no other object within this horizontal distance of the target's axis (room for the hand)"});
   v("scene.hand_clearance_m", t.scene.hand_clearance_m, {"m", ">= 0", "initial gap between each pad and the object's bounds"});
 
   TrialProtocol& p = t.protocol;

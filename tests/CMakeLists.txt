@@ -35,6 +35,12 @@ if(TARGET engine_mesh_import_test)
   target_link_libraries(engine_mesh_import_test PRIVATE assimp::assimp)
 endif()
 
+# The placement test builds Bullet shapes itself (engine/bullet_object_shape.h is internal).
+if(TARGET engine_scene_placement_test)
+  target_link_libraries(engine_scene_placement_test PRIVATE PkgConfig::BULLET64)
+  target_compile_definitions(engine_scene_placement_test PRIVATE BT_USE_DOUBLE_PRECISION)
+endif()
+
 # Tests that run the griplab command line need it built.
 foreach(target experiments_cli_determinism_test experiments_cli_trace_trials_test
                validation_adversarial_inputs_test)
