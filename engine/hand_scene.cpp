@@ -31,6 +31,18 @@ Eigen::Matrix3d align(const Eigen::Vector3d& u, const Eigen::Vector3d& v,
 
 }  // namespace
 
+std::string palm_pose_problem(const std::vector<double>& palm_pose) {
+  if (palm_pose.empty()) return {};
+  const bool finite = std::all_of(palm_pose.begin(), palm_pose.end(), [](double v) { return std::isfinite(v); });
+  if (palm_pose.size() != 6 || !finite) {
+    return "scene.palm_pose: expected 6 finite numbers [x, y, z, roll, pitch, yaw] (m, rad), or []";
+  }
+  if (std::abs(palm_pose[0]) > 1.0 || std::abs(palm_pose[1]) > 1.0 || std::abs(palm_pose[2]) > 1.0) {
+    return "scene.palm_pose: the palm must be within 1 m of the target";
+  }
+  return {};
+}
+
 std::vector<std::string> HandSceneSpec::validate() const {
   std::vector<std::string> problems = world.validate();
   for (auto& p : object.validate()) problems.push_back(p);
@@ -39,6 +51,7 @@ std::vector<std::string> HandSceneSpec::validate() const {
   scene.require(std::isfinite(object_yaw_rad), "object_yaw_rad", object_yaw_rad, "must be finite");
   scene.require(grasp_height_m == -1.0 || grasp_height_m > 0.0, "grasp_height_m", grasp_height_m,
                 "must be -1 (the centre of mass) or > 0");
+  if (std::string why = palm_pose_problem(palm_pose); !why.empty()) problems.push_back(why);
   scene.non_negative("placement_margin_m", placement_margin_m);
   scene.non_negative("keep_out_radius_m", keep_out_radius_m);
   for (auto& p : std::move(scene).problems()) problems.push_back(p);
@@ -132,6 +145,17 @@ struct HandScene::Impl {
     }
   }
 
+  /// The palm pose given by spec.palm_pose (HandSceneSpec).
+  Eigen::Isometry3d palm_pose_T_W_B() const {
+    const std::vector<double>& p = spec.palm_pose;
+    const TablePlacement placed = place_on_table(object_shape, spec.object_yaw_rad);
+    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+    T.linear() = (Eigen::AngleAxisd(p[5], Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(p[4], Eigen::Vector3d::UnitY()) *
+                  Eigen::AngleAxisd(p[3], Eigen::Vector3d::UnitX())).toRotationMatrix();
+    T.translation() = placed.T_W_B.translation() + Eigen::Vector3d(p[0], p[1], p[2]);
+    return T;
+  }
+
   /// The palm pose of the top pre-grasp (header comment), from the pre-grasp posture's pads.
   Eigen::Isometry3d pregrasp_T_W_B(const ArticulatedHand& h) const {
     const HandCardSpec& c = spec.hand->card;
@@ -180,7 +204,7 @@ struct HandScene::Impl {
     for (const std::string& j : m.card.posture_joints) card_to_hand.push_back(hand->joint_index(j));
     const Eigen::VectorXd q_pre = to_hand_order(m.card.pre_grasp_posture_rad);
     hand->reset_joint_positions(q_pre);
-    initial_T_W_B = pregrasp_T_W_B(*hand);
+    initial_T_W_B = spec.palm_pose.empty() ? pregrasp_T_W_B(*hand) : palm_pose_T_W_B();
     // Rebuilt at the pre-grasp pose (the arm holds the wrist where it starts).
     hand.reset();
     s.T_W_B = initial_T_W_B;

@@ -48,6 +48,10 @@ struct HandSceneSpec {
   std::shared_ptr<const HandModel> hand;
   double object_yaw_rad = 0.0;
   double grasp_height_m = -1.0;  ///< grasp centre above the table; -1 = centre of mass
+  /// Overrides the automatic pre-grasp: 6 numbers [x, y, z, roll, pitch, yaw], the palm frame
+  /// B's origin relative to the target's resting centre of mass (world axes) and its
+  /// orientation in the world, R = Rz(yaw) Ry(pitch) Rx(roll); empty = automatic.
+  std::vector<double> palm_pose;
   /// Other objects on the table, placed around the target (scene_placement.h).
   std::vector<ObjectSpec> others;
   double placement_margin_m = 0.01;    ///< least surface distance between placed objects
@@ -56,6 +60,9 @@ struct HandSceneSpec {
 
   [[nodiscard]] std::vector<std::string> validate() const;
 };
+
+/// Why a palm pose override is unusable ("" when it is fine, or empty).
+[[nodiscard]] std::string palm_pose_problem(const std::vector<double>& palm_pose);
 
 inline constexpr double kMinGraspHeight_m = 0.03;
 inline constexpr double kHandTableMu = 0.5;

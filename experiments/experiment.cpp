@@ -372,6 +372,11 @@ ResolvedTrial Experiment::resolve_at(std::uint64_t trial, const DrawEnd& end) co
   }
   r.placement_margin_m = t.placement_margin_m;
   r.keep_out_radius_m = t.keep_out_radius_m;
+  r.palm_pose = t.palm_pose;
+  if (!t.palm_pose.empty() && r.hand_card_file.empty()) {
+    throw InputError(cfg.at("scene.palm_pose").origin + ": scene.palm_pose: the pinch gripper's pose "
+                     "comes from scene.grasp_height_m; the palm pose is for articulated hands");
+  }
   // Meshes loaded and decomposed once, when the experiment was checked.
   const auto attach_prepared = [&](engine::ObjectSpec& o) {
     if (o.shape != engine::ShapeKind::mesh) return;
@@ -386,6 +391,7 @@ ResolvedTrial Experiment::resolve_at(std::uint64_t trial, const DrawEnd& end) co
   placement.non_negative("placement_margin_m", t.placement_margin_m);
   placement.non_negative("keep_out_radius_m", t.keep_out_radius_m);
   for (auto& p : std::move(placement).problems()) problems.push_back(p);
+  if (std::string why = engine::palm_pose_problem(t.palm_pose); !why.empty()) problems.push_back(why);
   for (auto& p : t.protocol.validate(t.scene.world.time_step_s)) problems.push_back(p);
   for (auto& p : t.sensors.validate()) problems.push_back(p);
   if (!problems.empty()) throw InputError(file_.path.string() + ": " + join(problems, "; "));
@@ -427,6 +433,7 @@ HandTrialInputs hand_trial_inputs(const ResolvedTrial& r) {
   h.scene.others = r.other_objects;
   h.scene.placement_margin_m = r.placement_margin_m;
   h.scene.keep_out_radius_m = r.keep_out_radius_m;
+  h.scene.palm_pose = r.palm_pose;
   h.scene.placement_seed = engine::splitmix64(r.inputs.seed ^ kPlacementStream);
   h.protocol = r.inputs.protocol;
   h.sensors = r.inputs.sensors;

@@ -46,6 +46,7 @@ struct ResolvedTrial {
   std::vector<engine::ObjectSpec> other_objects;
   double placement_margin_m = 0.01;
   double keep_out_radius_m = 0.12;
+  std::vector<double> palm_pose;
   std::uint64_t group = 0;
 };
 

@@ -55,6 +55,7 @@ struct TrialSettings {
   std::string other_objects;
   double placement_margin_m = 0.01;
   double keep_out_radius_m = 0.12;
+  std::vector<double> palm_pose;  ///< articulated hands: the pre-grasp's palm pose override
   std::string policy = "open_loop";
   std::string force_controller = "ideal";
 };
@@ -131,6 +132,7 @@ void visit_trial_fields(V& v, TrialSettings& t) {
 
   v("scene.object_yaw_rad", t.scene.object_yaw_rad, {"rad", "finite", "initial rotation of the object about world z"});
   v("scene.grasp_height_m", t.scene.grasp_height_m, {"m", "-1 or > 0", "height of the grasp axis above the table; -1 = from object.grasp_at"});
+  v("scene.palm_pose", t.palm_pose, {"m, rad", "6 numbers, or [] for the automatic pre-grasp", "articulated hands: palm frame [x, y, z] from the target's centre of mass (world axes) and [roll, pitch, yaw] in the world"});
   v("scene.other_objects", t.other_objects, {"", "object card names, comma-separated", "articulated hands: other objects placed on the table around the target; \"\" = none"});
   v("scene.placement_margin_m", t.placement_margin_m, {"m", ">= 0", "least surface distance (FCL) between the placed objects"});
   v("scene.keep_out_radius_m", t.keep_out_radius_m, {"m", ">= 0", "no other object within this horizontal distance of the target's axis (room for the hand)"});

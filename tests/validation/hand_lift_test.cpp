@@ -107,3 +107,27 @@ TEST(HandLift, TraceHasEveryFingerAndJointAndEndsWithTheTrial) {
 
 }  // namespace
 }  // namespace griplab::experiments
+
+namespace griplab::experiments {
+namespace {
+
+// scene.palm_pose given as the automatic pre-grasp's own pose (relative to the resting centre
+// of mass, rpy of its rotation) puts the palm exactly there; another pose moves it.
+TEST(HandLift, PalmPoseOverridePlacesThePalm) {
+  HandTrialInputs in = cube_lift(0.05, 0.8);
+  const engine::HandScene automatic(in.scene);
+  const Eigen::Isometry3d T = automatic.initial_hand_pose_W();
+  const Eigen::Vector3d d = T.translation() - automatic.object_state().T_W_B.translation();
+  const Eigen::Vector3d ypr = T.linear().eulerAngles(2, 1, 0);  // R = Rz(yaw) Ry(pitch) Rx(roll)
+  in.scene.palm_pose = {d.x(), d.y(), d.z(), ypr[2], ypr[1], ypr[0]};
+  const engine::HandScene given(in.scene);
+  EXPECT_TRUE(given.initial_hand_pose_W().isApprox(T, 1e-12));
+  in.scene.palm_pose[2] += 0.02;
+  const engine::HandScene higher(in.scene);
+  EXPECT_NEAR(higher.initial_hand_pose_W().translation().z() - T.translation().z(), 0.02, 1e-12);
+  in.scene.palm_pose = {0.0, 0.0, 2.0, 0.0, 0.0, 0.0};
+  EXPECT_THROW(engine::HandScene{in.scene}, InputError);
+}
+
+}  // namespace
+}  // namespace griplab::experiments
