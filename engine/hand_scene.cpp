@@ -330,6 +330,14 @@ std::string HandScene::failure() const {
     return why.str();
   }
   if (o.T_W_B.translation().z() < -0.05) return "the object fell through the table";
+  for (std::size_t i = 0; i < s.other_bodies.size(); ++i) {
+    const btVector3& p = s.other_bodies[i]->getWorldTransform().getOrigin();
+    const btVector3& v = s.other_bodies[i]->getLinearVelocity();
+    const auto named = [&](const char* why) { return "other object \"" + s.spec.others[i].name + "\" " + why; };
+    if (!std::isfinite(p.x() + p.y() + p.z() + v.x() + v.y() + v.z())) return named("has a state that is not finite");
+    if (v.length() > s.spec.world.max_speed_m_s) return named("moves faster than world.max_speed_m_s");
+    if (p.z() < -0.05) return named("fell through the table");
+  }
   s.hand->read_joints(s.joints);
   if (!s.joints.q.allFinite() || !s.joints.qdot.allFinite()) return "the hand's joint state is not finite";
   if (s.joints.qdot.cwiseAbs().maxCoeff() > 1e3) return "a hand joint spins faster than 1000 rad/s";
