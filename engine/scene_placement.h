@@ -1,5 +1,5 @@
 #pragma once
-// Several objects on one table (issue "multi-finger hand": scenes with several objects).
+// Several objects on one table: the grasp target and the others around it.
 // Internal to engine/ (it takes Bullet shapes).
 //
 // The grasp target rests with its centre of mass above the origin (table_placement.h). Each

@@ -137,6 +137,16 @@ void refuse_grip_keys(const FlatConfig& cfg) {
   }
 }
 
+/// Every bad articulated-hand scene key of `t` (placement and palm pose).
+std::vector<std::string> hand_scene_problems(const TrialSettings& t) {
+  engine::FieldCheck c("scene");
+  c.non_negative("placement_margin_m", t.placement_margin_m);
+  c.non_negative("keep_out_radius_m", t.keep_out_radius_m);
+  std::vector<std::string> problems = std::move(c).problems();
+  if (std::string why = engine::palm_pose_problem(t.palm_pose); !why.empty()) problems.push_back(why);
+  return problems;
+}
+
 }  // namespace
 
 Experiment::Experiment(ExperimentFile file) : file_(std::move(file)) {
@@ -155,18 +165,18 @@ Experiment::Experiment(ExperimentFile file) : file_(std::move(file)) {
     }
   }
   // Resolve the first trial of every group: every key, type and range is checked up front.
+  bool with_hand = false;
   bool with_others = false;
   for (std::uint64_t g = 0; g < file_.group_count(); ++g) {
     const ResolvedTrial r = resolve(g * file_.trials_per_group);
     prepare_mesh_of(r);
     prepare_hand_of(r);
-    if (!r.hand_card_file.empty() && measure_keys_.empty()) measure_keys_ = kHoldCheckKeys;
-    if (!r.other_objects.empty()) with_others = true;
+    with_hand = with_hand || !r.hand_card_file.empty();
+    with_others = with_others || !r.other_objects.empty();
   }
+  for (const RandomDraw& d : file_.random) with_hand = with_hand || d.key == "hand.card";
+  if (with_hand) measure_keys_ = kHoldCheckKeys;
   if (with_others) measure_keys_.push_back(kOthersMovedKey);
-  for (const RandomDraw& d : file_.random) {
-    if (d.key == "hand.card") measure_keys_ = kHoldCheckKeys;
-  }
   check_draw_supports();
 }
 
@@ -215,6 +225,24 @@ void Experiment::prepare_mesh(const engine::ObjectSpec& o, double contact_margin
        << " mm, " << 1e6 * s.volume_m3 << " cm^3, " << s.collision_parts
        << (s.collision_parts == 1 ? " hull" : " hulls");
   mesh_lines_.push_back(line.str());
+}
+
+void Experiment::resolve_hand_scene(const FlatConfig& cfg, const TrialSettings& t, ResolvedTrial& r) const {
+  const bool pinch = r.hand_card_file.empty();
+  if (const auto others = cfg.find("scene.other_objects"); others != cfg.end() && !t.other_objects.empty()) {
+    if (pinch) {
+      throw InputError(others->second.origin + ": scene.other_objects: several objects on the table "
+                       "need an articulated hand (hand.card = leap_hand)");
+    }
+    r.other_objects = resolve_other_objects(others->second);
+  }
+  if (!t.palm_pose.empty() && pinch) {
+    throw InputError(cfg.at("scene.palm_pose").origin + ": scene.palm_pose: the pinch gripper's pose "
+                     "comes from scene.grasp_height_m; the palm pose is for articulated hands");
+  }
+  r.placement_margin_m = t.placement_margin_m;
+  r.keep_out_radius_m = t.keep_out_radius_m;
+  r.palm_pose = t.palm_pose;
 }
 
 std::vector<engine::ObjectSpec> Experiment::resolve_other_objects(const ConfigValue& value) const {
@@ -363,20 +391,7 @@ ResolvedTrial Experiment::resolve_at(std::uint64_t trial, const DrawEnd& end) co
     r.policy_params["grip_N"] =
         t.grip.coulomb_factor * t.scene.object.mass_kg * g / (2.0 * t.scene.object.mu);
   }
-  if (const auto others = cfg.find("scene.other_objects"); others != cfg.end() && !t.other_objects.empty()) {
-    if (r.hand_card_file.empty()) {
-      throw InputError(others->second.origin + ": scene.other_objects: several objects on the table "
-                       "need an articulated hand (hand.card = leap_hand)");
-    }
-    r.other_objects = resolve_other_objects(others->second);
-  }
-  r.placement_margin_m = t.placement_margin_m;
-  r.keep_out_radius_m = t.keep_out_radius_m;
-  r.palm_pose = t.palm_pose;
-  if (!t.palm_pose.empty() && r.hand_card_file.empty()) {
-    throw InputError(cfg.at("scene.palm_pose").origin + ": scene.palm_pose: the pinch gripper's pose "
-                     "comes from scene.grasp_height_m; the palm pose is for articulated hands");
-  }
+  resolve_hand_scene(cfg, t, r);
   // Meshes loaded and decomposed once, when the experiment was checked.
   const auto attach_prepared = [&](engine::ObjectSpec& o) {
     if (o.shape != engine::ShapeKind::mesh) return;
@@ -387,11 +402,7 @@ ResolvedTrial Experiment::resolve_at(std::uint64_t trial, const DrawEnd& end) co
   for (engine::ObjectSpec& o : r.other_objects) attach_prepared(o);
   std::vector<std::string> problems = t.scene.validate();
   for (auto& p : t.grip.validate()) problems.push_back(p);
-  engine::FieldCheck placement("scene");
-  placement.non_negative("placement_margin_m", t.placement_margin_m);
-  placement.non_negative("keep_out_radius_m", t.keep_out_radius_m);
-  for (auto& p : std::move(placement).problems()) problems.push_back(p);
-  if (std::string why = engine::palm_pose_problem(t.palm_pose); !why.empty()) problems.push_back(why);
+  for (auto& p : hand_scene_problems(t)) problems.push_back(p);
   for (auto& p : t.protocol.validate(t.scene.world.time_step_s)) problems.push_back(p);
   for (auto& p : t.sensors.validate()) problems.push_back(p);
   if (!problems.empty()) throw InputError(file_.path.string() + ": " + join(problems, "; "));

@@ -89,6 +89,9 @@ class Experiment final : public TrialSource {
   /// Throws InputError.
   void prepare_mesh_of(const ResolvedTrial& r);
   void prepare_mesh(const engine::ObjectSpec& o, double contact_margin_m);
+  /// The articulated-hand scene keys of a trial (other objects, placement, palm pose) into `r`;
+  /// InputError for the ones the pinch gripper does not take.
+  void resolve_hand_scene(const FlatConfig& cfg, const TrialSettings& t, ResolvedTrial& r) const;
   /// The object cards named by scene.other_objects (`value`), each read as object.card is.
   [[nodiscard]] std::vector<engine::ObjectSpec> resolve_other_objects(const ConfigValue& value) const;
   /// Applies hand.card: a parallel jaw's card fills the hand.* keys left open; an articulated
