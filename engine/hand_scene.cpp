@@ -5,6 +5,7 @@
 #include "engine/input_error.h"
 #include "engine/robot/bullet_convert.h"
 #include "engine/robot/multibody_world_internal.h"
+#include "engine/rotation_rpy.h"
 #include "engine/scene_placement.h"
 #include "engine/table_placement.h"
 
@@ -150,8 +151,7 @@ struct HandScene::Impl {
     const std::vector<double>& p = spec.palm_pose;
     const TablePlacement placed = place_on_table(object_shape, spec.object_yaw_rad);
     Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-    T.linear() = (Eigen::AngleAxisd(p[5], Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(p[4], Eigen::Vector3d::UnitY()) *
-                  Eigen::AngleAxisd(p[3], Eigen::Vector3d::UnitX())).toRotationMatrix();
+    T.linear() = rotation_from_rpy(p[3], p[4], p[5]).toRotationMatrix();
     T.translation() = placed.T_W_B.translation() + Eigen::Vector3d(p[0], p[1], p[2]);
     return T;
   }

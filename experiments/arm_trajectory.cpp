@@ -1,5 +1,6 @@
 #include "experiments/arm_trajectory.h"
 
+#include "engine/rotation_rpy.h"
 #include "experiments/number_format.h"
 
 #include <algorithm>
@@ -10,12 +11,6 @@ namespace griplab::experiments {
 namespace {
 
 constexpr double kMaxAngle_rad = 4.0 * 3.14159265358979323846;
-
-Eigen::Quaterniond rotation_from_rpy(double roll, double pitch, double yaw) {
-  return Eigen::Quaterniond(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
-                            Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) *
-                            Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX()));
-}
 
 }  // namespace
 
@@ -60,7 +55,7 @@ ArmTrajectory::ArmTrajectory(const std::vector<double>& flat) {
     ArmWaypoint w;
     w.t_s = flat[i];
     w.d_W = Eigen::Vector3d(flat[i + 1], flat[i + 2], flat[i + 3]);
-    w.R_W = rotation_from_rpy(flat[i + 4], flat[i + 5], flat[i + 6]);
+    w.R_W = engine::rotation_from_rpy(flat[i + 4], flat[i + 5], flat[i + 6]);
     waypoints_.push_back(w);
   }
 }

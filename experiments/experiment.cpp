@@ -67,6 +67,19 @@ std::filesystem::path card_path(const std::string& name) {
   return griplab_home() / "assets" / "objects" / (name + ".toml");
 }
 
+/// Object card `name` as object.* keys, with object.name = `name`; `named_by` (origin and key
+/// of the reference) for the error when there is no such card.
+FlatConfig load_object_card(const std::string& name, const std::string& named_by) {
+  const std::filesystem::path path = card_path(name);
+  if (!std::filesystem::is_regular_file(path)) {
+    throw InputError(named_by + " = \"" + name + "\": no card " + path.string() +
+                     " (see `griplab list objects`)");
+  }
+  FlatConfig card = load_flat_toml(path, "object.");
+  card.emplace("object.name", ConfigValue{name, path.string()});
+  return card;
+}
+
 double draw(const RandomDraw& d, const FlatConfig& cfg, engine::Rng& rng, ConfigValue& out) {
   out.origin = d.origin;
   switch (d.kind) {
@@ -252,13 +265,7 @@ std::vector<engine::ObjectSpec> Experiment::resolve_other_objects(const ConfigVa
     name.erase(0, name.find_first_not_of(' '));
     name.erase(name.find_last_not_of(' ') + 1);
     if (name.empty()) continue;
-    const std::filesystem::path path = card_path(name);
-    if (!std::filesystem::is_regular_file(path)) {
-      throw InputError(value.origin + ": scene.other_objects: \"" + name + "\": no card " +
-                       path.string() + " (see `griplab list objects`)");
-    }
-    FlatConfig card = load_flat_toml(path, "object.");
-    card.emplace("object.name", ConfigValue{name, path.string()});
+    const FlatConfig card = load_object_card(name, value.origin + ": scene.other_objects");
     TrialSettings settings;
     (void)read_trial_settings(card, settings);
     if (card.count("object.mesh")) settings.scene.object.shape = engine::ShapeKind::mesh;
@@ -320,13 +327,7 @@ ResolvedTrial Experiment::resolve_at(std::uint64_t trial, const DrawEnd& end) co
   // The object card fills what the file, the grid and --set left open.
   if (const auto it = cfg.find("object.card"); it != cfg.end() && it->second.is_text()) {
     const std::string card = std::get<std::string>(it->second.value);
-    const std::filesystem::path path = card_path(card);
-    if (!std::filesystem::is_regular_file(path)) {
-      throw InputError(it->second.origin + ": object.card = \"" + card + "\": no card " +
-                       path.string() + " (see `griplab list objects`)");
-    }
-    for (auto& [k, v] : load_flat_toml(path, "object.")) cfg.emplace(k, v);
-    cfg.emplace("object.name", ConfigValue{card, path.string()});
+    for (auto& [k, v] : load_object_card(card, it->second.origin + ": object.card")) cfg.emplace(k, v);
   }
   apply_hand_card(cfg, r);
   // A mesh object is named after its file, unless a name comes with it: from the same file

@@ -1,3 +1,4 @@
+#include "engine/rotation_rpy.h"
 #include "experiments/hand_card.h"
 
 #include "engine/field_check.h"
@@ -65,10 +66,7 @@ class CardReader final {
   [[nodiscard]] Eigen::Isometry3d pose(const std::string& xyz_key, const std::string& rpy_key) const {
     const Eigen::Vector3d rpy = vector3(rpy_key);
     Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-    T.linear() = (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) *
-                  Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
-                  Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()))
-                     .toRotationMatrix();
+    T.linear() = engine::rotation_from_rpy(rpy.x(), rpy.y(), rpy.z()).toRotationMatrix();
     T.translation() = vector3(xyz_key);
     return T;
   }
