@@ -35,6 +35,12 @@ if(TARGET engine_mesh_import_test)
   target_link_libraries(engine_mesh_import_test PRIVATE assimp::assimp)
 endif()
 
+# CGAL's exact QP solver is the oracle of the contact force QP (and a benchmark peer): test code only.
+if(NOT GRIPLAB_UNIT_TESTS_ONLY)
+  find_package(CGAL REQUIRED)
+  target_link_libraries(validation_contact_force_qp_cgal_test PRIVATE CGAL::CGAL)
+endif()
+
 # The placement test builds Bullet shapes itself (engine/bullet_object_shape.h is internal).
 if(TARGET engine_scene_placement_test)
   target_link_libraries(engine_scene_placement_test PRIVATE PkgConfig::BULLET64)
@@ -72,4 +78,7 @@ if(benchmark_FOUND AND NOT GRIPLAB_UNIT_TESTS_ONLY)
     target_compile_definitions(${name} PRIVATE BT_USE_DOUBLE_PRECISION)
     griplab_warnings(${name})
   endforeach()
+  # The contact force QP beside its peers: Ipopt (interior point) and CGAL (exact).
+  pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+  target_link_libraries(contact_force_qp_bench PRIVATE PkgConfig::IPOPT CGAL::CGAL)
 endif()
