@@ -1,0 +1,49 @@
+#pragma once
+// The interface of a policy that commands an articulated hand's joints (TacDexGrasp, the
+// tactile synergy controller), beside GripPolicy's one grip force for a parallel jaw.
+//
+// It reads a HandObservation: the sensors' readings (observation.h) plus what the hand's own
+// model gives at the measured joint positions, as a real hand's driver would: the joint
+// positions and, per tactile sensor, the 3 x n Jacobian of the sensor's origin. It returns joint
+// position commands for the hand's position servos.
+
+#include "policies/observation.h"
+
+#include <Eigen/Core>
+
+#include <string_view>
+#include <vector>
+
+namespace griplab::policies {
+
+struct HandObservation {
+  Observation sensors;  ///< tactile in the hand's sensor order, and the wrist
+  Eigen::VectorXd q;    ///< measured joint positions, the hand's joint order [rad]
+  /// Per tactile sensor: d p_sensor / d q at the sensor's origin, world axes [m/rad].
+  std::vector<Eigen::Matrix<double, 3, Eigen::Dynamic>> J_W;
+  /// The hand's acceleration, world axes, from the arm's trajectory [m/s^2].
+  Eigen::Vector3d hand_acceleration_W = Eigen::Vector3d::Zero();
+};
+
+class HandPolicy {
+ public:
+  virtual ~HandPolicy() = default;
+
+  /// Bumpless start: the hand's servos are at `q_command` while the joints are at `q`.
+  virtual void start(const Eigen::VectorXd& q, const Eigen::VectorXd& q_command) = 0;
+  /// One period: joint position commands [rad]. Precondition: called every period_s().
+  virtual const Eigen::VectorXd& update(const HandObservation& observation) = 0;
+  [[nodiscard]] virtual double period_s() const = 0;
+  /// Returns the policy to its state before `start`, bit for bit.
+  virtual void reset() = 0;
+  [[nodiscard]] virtual std::string_view name() const = 0;
+
+ protected:
+  HandPolicy() = default;
+  HandPolicy(const HandPolicy&) = default;
+  HandPolicy& operator=(const HandPolicy&) = default;
+  HandPolicy(HandPolicy&&) = default;
+  HandPolicy& operator=(HandPolicy&&) = default;
+};
+
+}  // namespace griplab::policies
