@@ -137,15 +137,35 @@ ParameterValue parameter_of(const std::string& key, const ConfigValue& v) {
   return p;
 }
 
-/// Articulated hands run the pre-computed squeeze (hand_trial.h): no grip policy applies, so
-/// a policy, force-controller or grip key on one is a mistake to report, not to ignore.
-void refuse_grip_keys(const FlatConfig& cfg) {
+/// The policy of an articulated hand: `policy.name` if given, else the pre-computed squeeze.
+std::string hand_policy_name(const FlatConfig& cfg) {
+  const auto it = cfg.find("policy.name");
+  if (it == cfg.end()) return kPrecomputedSqueeze;
+  return it->second.is_text() ? std::get<std::string>(it->second.value) : it->second.to_text();
+}
+
+/// Whether `name` is a policy some trial may run (grip, hand, or the pre-computed squeeze).
+bool is_known_policy(std::string_view name) {
+  if (name == kPrecomputedSqueeze) return true;
+  for (const auto& list : {policies::list_policies(), policies::list_hand_policies()}) {
+    if (std::any_of(list.begin(), list.end(), [&](const auto& p) { return p.name == name; })) return true;
+  }
+  return false;
+}
+
+/// An articulated hand runs the pre-computed squeeze or a hand policy (hand_trial.h): the
+/// pinch gripper's force-controller and grip keys never apply, nor policy keys under the
+/// squeeze. A key of another named policy ("policy.NAME.param") is left to the comparison.
+void refuse_grip_keys(const FlatConfig& cfg, const std::string& policy) {
   for (const auto& [key, value] : cfg) {
-    if (key.starts_with("policy.") || key.starts_with("force_controller.") ||
-        key.starts_with("grip.")) {
+    const bool own_policy_key = key.starts_with("policy.") && key != "policy.name" &&
+                                !is_known_policy(key.substr(7, key.find('.', 7) - 7));
+    const bool refused = key.starts_with("force_controller.") || key.starts_with("grip.") ||
+                         (policy == kPrecomputedSqueeze && own_policy_key);
+    if (refused) {
       throw InputError(value.origin + ": " + key + ": an articulated hand (hand.card = " +
-                       cfg.at("hand.card").to_text() +
-                       ") runs the pre-computed squeeze; grip policies apply to the pinch gripper");
+                       cfg.at("hand.card").to_text() + ") running " + policy +
+                       " takes no such key; grip policies and force controllers apply to the pinch gripper");
     }
   }
 }
@@ -352,9 +372,11 @@ ResolvedTrial Experiment::resolve_at(std::uint64_t trial, const DrawEnd& end) co
     cfg[d.key] = v;
   }
 
-  if (!r.hand_card_file.empty()) refuse_grip_keys(cfg);
+  const bool articulated = !r.hand_card_file.empty();
+  if (articulated) refuse_grip_keys(cfg, hand_policy_name(cfg));
   TrialSettings t;
   const std::set<std::string> used = read_trial_settings(cfg, t);
+  if (articulated) t.policy = hand_policy_name(cfg);
   std::vector<std::string> known;
   for (const KeyInfo& k : list_trial_keys()) known.push_back(k.key);
   for (const auto& [key, value] : cfg) {
@@ -366,10 +388,7 @@ ResolvedTrial Experiment::resolve_at(std::uint64_t trial, const DrawEnd& end) co
       if (const auto dot = param.find('.'); dot != std::string::npos) {
         const std::string owner = param.substr(0, dot);
         if (owner != t.policy) {
-          const auto all = policies::list_policies();
-          if (std::none_of(all.begin(), all.end(), [&](const auto& p) { return p.name == owner; })) {
-            unknown_key(key, value, known);
-          }
+          if (!is_known_policy(owner)) unknown_key(key, value, known);
           continue;
         }
         param = param.substr(dot + 1);
@@ -409,8 +428,12 @@ ResolvedTrial Experiment::resolve_at(std::uint64_t trial, const DrawEnd& end) co
   if (!problems.empty()) throw InputError(file_.path.string() + ": " + join(problems, "; "));
   try {
     // The registries check names, keys and ranges of the policy and controller parameters.
-    (void)policies::make_policy(t.policy, r.policy_params);
-    (void)policies::make_force_controller(t.force_controller, r.controller_params);
+    if (!articulated) {
+      (void)policies::make_policy(t.policy, r.policy_params);
+      (void)policies::make_force_controller(t.force_controller, r.controller_params);
+    } else if (t.policy != kPrecomputedSqueeze) {
+      (void)policies::make_hand_policy(t.policy, r.policy_params, 1, 1);
+    }
   } catch (const std::invalid_argument& e) {
     throw InputError(file_.path.string() + ": " + e.what());
   }
@@ -450,6 +473,8 @@ HandTrialInputs hand_trial_inputs(const ResolvedTrial& r) {
   h.protocol = r.inputs.protocol;
   h.sensors = r.inputs.sensors;
   h.seed = r.inputs.seed;
+  h.policy = r.policy_name;
+  h.policy_params = r.policy_params;
   return h;
 }
 
@@ -474,7 +499,6 @@ TrialRow Experiment::run_traced(std::uint64_t trial, const TraceSink& trace,
   row.parameters = r.parameters;
   try {
     if (r.hand_model) {
-      row.policy = "precomputed_squeeze";
       row.metrics = run_hand_trial(hand_trial_inputs(r), hand_trace);
     } else {
       auto policy = policies::make_policy(r.policy_name, r.policy_params);

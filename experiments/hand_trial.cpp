@@ -6,10 +6,13 @@
 #include "experiments/hold_checks.h"
 #include "experiments/slip_tracker.h"
 #include "experiments/step_loop.h"
+#include "policies/policy_registry.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
+#include <memory>
 
 namespace griplab::experiments {
 namespace {
@@ -32,6 +35,11 @@ class HandLift final {
         ideal_(s_.size()) {
     build_finger_directions();
     contacts_.reserve(64);
+    if (in.policy != kPrecomputedSqueeze) {
+      policy_ = policies::make_hand_policy(in.policy, in.policy_params, scene_.hand().num_joints(), fingers_);
+      policy_every_ = steps_per_sample(1.0 / policy_->period_s(), dt_);
+      observation_.J_W.resize(static_cast<std::size_t>(fingers_));
+    }
   }
 
   engine::TrialMetrics run(TrialTiming* timing);
@@ -67,7 +75,14 @@ class HandLift final {
   }
   void advance_phase();
   void command(double in_phase_s);
+  /// The hand policy's turn: its observation, its update, its joint command.
+  void run_policy(long k);
+  /// The pre-computed squeeze's joint targets: q_pre + sum_f s_f delta_f.
+  [[nodiscard]] Eigen::VectorXd closed_posture() const;
+  [[nodiscard]] bool policy_commands() const { return policy_ && phase_ != Phase::settle && phase_ != Phase::close; }
   void finish();
+  /// Finger f's normal target from the hand policy (along its sensor's z), NaN without one.
+  [[nodiscard]] double target_normal_N(int f) const;
   [[nodiscard]] int touching_count() const {
     return static_cast<int>(std::count(touching_.begin(), touching_.end(), true));
   }
@@ -99,6 +114,13 @@ class HandLift final {
   HoldChecks hold_checks_;
   std::vector<Eigen::Vector3d> others_settled_W_;
   engine::TrialMetrics m_;
+
+  std::unique_ptr<policies::HandPolicy> policy_;  ///< null: the pre-computed squeeze
+  long policy_every_ = 1;
+  policies::HandObservation observation_;
+  Eigen::VectorXd q_command_;
+  std::array<Eigen::Vector3d, 3> hand_p_W_{};  ///< the last three arm targets, newest first
+  long targets_set_ = 0;
 };
 
 void HandLift::build_finger_directions() {
@@ -135,8 +157,23 @@ bool HandLift::before_step(long k) {
       s_touch_[i] = s_[i];
     }
   }
+  if (policy_commands() && k % policy_every_ == 0) run_policy(k);
   command(scene_.time_s() - phase_start_s_);
   return true;
+}
+
+void HandLift::run_policy(long /*k*/) {
+  observation_.sensors = sensors_.observation(scene_.time_s());
+  observation_.q = scene_.hand().joints().q;
+  for (int f = 0; f < fingers_; ++f) {
+    const int link = scene_.tip_link(f);
+    const Eigen::Vector3d p_L = scene_.hand().link_pose_W(link).inverse() * scene_.tactile_pose_W(f).translation();
+    observation_.J_W[static_cast<std::size_t>(f)] = scene_.hand().jacobian_W(link, p_L).topRows<3>();
+  }
+  observation_.hand_acceleration_W =
+      targets_set_ >= 3 ? Eigen::Vector3d((hand_p_W_[0] - 2.0 * hand_p_W_[1] + hand_p_W_[2]) / (dt_ * dt_))
+                        : Eigen::Vector3d::Zero();
+  q_command_ = policy_->update(observation_);
 }
 
 void HandLift::advance_phase() {
@@ -149,6 +186,10 @@ void HandLift::advance_phase() {
   const bool thumb = thumb_ < 0 || touching_[static_cast<std::size_t>(thumb_)];
   if (touching_count() >= 2 && thumb) {
     enter(Phase::squeeze);
+    if (policy_) {
+      q_command_ = closed_posture();
+      policy_->start(scene_.hand().joints().q, q_command_);
+    }
   } else {
     m_.invalid_reason = "the fingers did not reach the object within protocol.close_timeout_s";
     enter(Phase::done);
@@ -164,10 +205,17 @@ void HandLift::command(double in_phase_s) {
       s_[i] = s_touch_[i] + pr_.squeeze_extra * ramp;
     }
   }
+  scene_.hand().set_joint_targets(policy_commands() ? q_command_ : closed_posture());
+  const Eigen::Isometry3d T_W_H = hand_target_W(phase_, in_phase_s, pr_, arm_, T_W_B0_);
+  scene_.set_hand_target(T_W_H);
+  hand_p_W_ = {T_W_H.translation(), hand_p_W_[0], hand_p_W_[1]};
+  ++targets_set_;
+}
+
+Eigen::VectorXd HandLift::closed_posture() const {
   Eigen::VectorXd q = q_pre_;
   for (int f = 0; f < fingers_; ++f) q += s_[static_cast<std::size_t>(f)] * delta_[static_cast<std::size_t>(f)];
-  scene_.hand().set_joint_targets(q);
-  scene_.set_hand_target(hand_target_W(phase_, in_phase_s, pr_, arm_, T_W_B0_));
+  return q;
 }
 
 bool HandLift::after_step(long k) {
@@ -193,6 +241,12 @@ bool HandLift::after_step(long k) {
   return true;
 }
 
+double HandLift::target_normal_N(int f) const {
+  if (!policy_commands()) return std::numeric_limits<double>::quiet_NaN();
+  const Eigen::Vector3d z_T_W = scene_.tactile_pose_W(f).linear().col(2);
+  return policy_->target_forces_W()[static_cast<std::size_t>(f)].dot(z_T_W);
+}
+
 void HandLift::emit_trace() {
   HandTraceSample s;
   s.t_s = scene_.time_s();
@@ -201,6 +255,7 @@ void HandLift::emit_trace() {
   for (int f = 0; f < fingers_; ++f) {
     s.tactile.push_back(sensors_.tactile(f));
     s.ideal_normal_N.push_back(ideal_[static_cast<std::size_t>(f)].normal_N);
+    s.target_normal_N.push_back(target_normal_N(f));
   }
   const engine::JointReadings joints = scene_.hand().joints();
   s.q = joints.q;

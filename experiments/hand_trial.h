@@ -20,21 +20,36 @@
 // two fingertips touch, or the object moved in the palm frame by more than
 // object.slip_tolerance_m during the hold, or by more than 20 mm since the lift started.
 // Measures (TrialMetrics::measures): the static-hold checks of hold_checks.h.
+//
+// With a hand policy (`policy.name` = "tacdexgrasp", policies/hand_policy.h) the close is the
+// same (Algorithm 1's grasping stage), and from its end on the policy commands the joints every
+// policy.period_s (Algorithm 1's transport loop): through the squeeze phase, which then is a
+// rest of squeeze_s with the arm still while the force loop settles, the lift, the transport
+// and the hold. It reads the sampled tactile sensors, the joint positions (ideal encoders), each
+// fingertip sensor's Jacobian from the hand model, and the commanded hand acceleration (the
+// second difference of the arm's targets).
 
 #include "engine/hand_scene.h"
 #include "engine/trial_outcome.h"
 #include "experiments/pinch_trial.h"
 #include "experiments/sensor_sampler.h"
 #include "experiments/trial_protocol.h"
+#include "policies/param_fields.h"
 
 #include <cstdint>
 #include <functional>
+#include <string>
 #include <vector>
 
 namespace griplab::experiments {
 
+/// The protocol's own position-controlled squeeze: no hand policy object.
+inline constexpr const char* kPrecomputedSqueeze = "precomputed_squeeze";
+
 struct HandTrialInputs {
   engine::HandSceneSpec scene;
+  std::string policy = kPrecomputedSqueeze;  ///< or a hand policy's registry name
+  policies::ParamValues policy_params;       ///< its keys without "policy."
   TrialProtocol protocol;
   SensorSuite sensors;
   std::uint64_t seed = 0;
@@ -47,6 +62,7 @@ struct HandTraceSample {
   engine::Wrench wrist;                   ///< tared, as measured, frame S
   std::vector<engine::PadTotals> tactile;  ///< per finger, as measured (sensor frame T)
   std::vector<double> ideal_normal_N;      ///< per finger
+  std::vector<double> target_normal_N;     ///< per finger, a hand policy's target; NaN without
   Eigen::VectorXd q;                       ///< joint positions, the hand's joint order [rad]
   Eigen::VectorXd servo_effort;            ///< servo torques of the last step [N m]
   Eigen::Vector3d object_p_W = Eigen::Vector3d::Zero();

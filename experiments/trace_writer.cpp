@@ -59,7 +59,7 @@ std::vector<std::string> hand_trace_columns(const engine::HandModel& hand) {
   std::vector<std::string> c = {"t_s", "phase", "wrist_fx_N", "wrist_fy_N", "wrist_fz_N",
                                 "wrist_tx_Nm", "wrist_ty_Nm", "wrist_tz_Nm"};
   for (const engine::FingerSpec& f : hand.card.fingers) {
-    for (const char* q : {"_normal_N", "_shear_x_N", "_shear_y_N", "_ideal_normal_N"}) {
+    for (const char* q : {"_normal_N", "_shear_x_N", "_shear_y_N", "_ideal_normal_N", "_target_normal_N"}) {
       c.push_back(f.name + q);
     }
   }
@@ -93,6 +93,7 @@ TrialRow write_hand_trace_csv(const Experiment& experiment, std::uint64_t trial,
       line.field(s.tactile[f].shear_P.x());
       line.field(s.tactile[f].shear_P.y());
       line.field(s.ideal_normal_N[f]);
+      line.field(s.target_normal_N[f]);
     }
     for (Eigen::Index j = 0; j < s.q.size(); ++j) line.field(s.q[j]);
     for (Eigen::Index j = 0; j < s.servo_effort.size(); ++j) line.field(s.servo_effort[j]);

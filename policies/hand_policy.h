@@ -34,6 +34,9 @@ class HandPolicy {
   /// One period: joint position commands [rad]. Precondition: called every period_s().
   virtual const Eigen::VectorXd& update(const HandObservation& observation) = 0;
   [[nodiscard]] virtual double period_s() const = 0;
+  /// Per tactile sensor, the force the last update asked that finger to exert on the object,
+  /// world axes [N]; zero for fingers it did not command.
+  [[nodiscard]] virtual const std::vector<Eigen::Vector3d>& target_forces_W() const = 0;
   /// Returns the policy to its state before `start`, bit for bit.
   virtual void reset() = 0;
   [[nodiscard]] virtual std::string_view name() const = 0;

@@ -7,6 +7,7 @@
 #include "policies/load_grip_filter.h"
 #include "policies/open_loop_grip.h"
 #include "policies/proportional_grip.h"
+#include "policies/tacdexgrasp.h"
 
 namespace griplab::policies {
 namespace {
@@ -50,8 +51,30 @@ constexpr std::array kForceControllers{
     entry<GripForceController, PdForceController>(),
 };
 
-template <class Base, std::size_t N>
-std::vector<RegistryEntryInfo> infos(const std::array<Entry<Base>, N>& entries) {
+/// One registered articulated-hand policy (hand_policy.h): built for a hand's size.
+struct HandEntry {
+  std::string_view name;
+  std::string_view description;
+  std::vector<ParamInfo> (*describe)();
+  std::unique_ptr<HandPolicy> (*make)(const ParamValues&, int joints, int sensors);
+};
+
+template <class Leaf>
+constexpr HandEntry hand_entry() {
+  using Params = typename Leaf::Params;
+  return {Leaf::kName, Leaf::kDescription, &describe_params<Params>,
+          [](const ParamValues& values, int joints, int sensors) -> std::unique_ptr<HandPolicy> {
+            return std::make_unique<Leaf>(
+                params_from_values<Params>(values, MissingKeys::use_defaults, Leaf::kName), joints, sensors);
+          }};
+}
+
+constexpr std::array kHandPolicies{
+    hand_entry<TacDexGrasp>(),
+};
+
+template <class E, std::size_t N>
+std::vector<RegistryEntryInfo> infos(const std::array<E, N>& entries) {
   std::vector<RegistryEntryInfo> result;
   for (const auto& e : entries) result.push_back({e.name, e.description});
   return result;
@@ -64,9 +87,8 @@ struct Kind {
 };
 
 /// The entry named `name`, or std::invalid_argument listing the valid names.
-template <class Base, std::size_t N>
-const Entry<Base>& find(const std::array<Entry<Base>, N>& entries, const Kind& kind,
-                        std::string_view name) {
+template <class E, std::size_t N>
+const E& find(const std::array<E, N>& entries, const Kind& kind, std::string_view name) {
   std::array<std::string_view, N> names{};
   for (std::size_t i = 0; i < N; ++i) {
     if (entries[i].name == name) return entries[i];
@@ -83,6 +105,7 @@ const Entry<Base>& find(const std::array<Entry<Base>, N>& entries, const Kind& k
 
 constexpr Kind kPolicyKind{"policy", "policies"};
 constexpr Kind kControllerKind{"force controller", "force controllers"};
+constexpr Kind kHandPolicyKind{"hand policy", "hand policies"};
 
 }  // namespace
 
@@ -117,6 +140,17 @@ std::unique_ptr<GripForceController> make_force_controller(std::string_view cont
 ParamValues resolve_force_controller_params(std::string_view controller, const ParamValues& values,
                                             MissingKeys missing) {
   return find(kForceControllers, kControllerKind, controller).resolve(values, missing);
+}
+
+std::vector<RegistryEntryInfo> list_hand_policies() { return infos(kHandPolicies); }
+
+std::vector<ParamInfo> hand_policy_params(std::string_view policy) {
+  return find(kHandPolicies, kHandPolicyKind, policy).describe();
+}
+
+std::unique_ptr<HandPolicy> make_hand_policy(std::string_view policy, const ParamValues& values, int joints,
+                                             int sensors) {
+  return find(kHandPolicies, kHandPolicyKind, policy).make(values, joints, sensors);
 }
 
 }  // namespace griplab::policies

@@ -9,6 +9,7 @@
 //   policies:          "load_grip_filter" (LoadGripFilter), "proportional" (ProportionalGrip),
 //                      "open_loop" (OpenLoopGrip)
 //   force controllers: "ideal" (IdealForceSource), "pd" (PdForceController)
+//   hand policies:     "tacdexgrasp" (TacDexGrasp), for articulated hands (hand_policy.h)
 //
 // Every function throws std::invalid_argument for an unknown name (listing the valid names), an
 // unknown key or, with MissingKeys::reject, a missing key (listing the valid keys), and for bad
@@ -20,6 +21,7 @@
 
 #include "policies/grip_force_controller.h"
 #include "policies/grip_policy.h"
+#include "policies/hand_policy.h"
 #include "policies/param_fields.h"
 
 namespace griplab::policies {
@@ -55,5 +57,14 @@ struct RegistryEntryInfo {
 [[nodiscard]] ParamValues resolve_force_controller_params(
     std::string_view controller, const ParamValues& values,
     MissingKeys missing = MissingKeys::use_defaults);
+
+/// The registered articulated-hand policies, in a fixed order.
+[[nodiscard]] std::vector<RegistryEntryInfo> list_hand_policies();
+/// The parameter fields of hand policy `policy`.
+[[nodiscard]] std::vector<ParamInfo> hand_policy_params(std::string_view policy);
+/// Builds hand policy `policy` from `values` (defaults for keys not given) for a hand of
+/// `joints` joints and `sensors` tactile sensors.
+[[nodiscard]] std::unique_ptr<HandPolicy> make_hand_policy(std::string_view policy, const ParamValues& values,
+                                                           int joints, int sensors);
 
 }  // namespace griplab::policies

@@ -99,6 +99,8 @@ class TacDexGrasp final : public HandPolicy {
  public:
   using Params = TacDexGraspParams;
   static constexpr std::string_view kName = "tacdexgrasp";
+  static constexpr std::string_view kDescription =
+      "TacDexGrasp: QP over the fingertip forces with tactile bounds, tracked by a joint PID (Eqs. 2-6)";
 
   /// Throws std::invalid_argument listing every bad parameter; `joints` >= 1, `sensors` >= 1.
   TacDexGrasp(const Params& params, int joints, int sensors);
@@ -106,6 +108,7 @@ class TacDexGrasp final : public HandPolicy {
   void start(const Eigen::VectorXd& q, const Eigen::VectorXd& q_command) override;
   const Eigen::VectorXd& update(const HandObservation& observation) override;
   [[nodiscard]] double period_s() const override { return params_.period_s; }
+  [[nodiscard]] const std::vector<Eigen::Vector3d>& target_forces_W() const override { return step_.target_W; }
   void reset() override;
   [[nodiscard]] std::string_view name() const override { return kName; }
 

@@ -79,6 +79,11 @@ if(benchmark_FOUND AND NOT GRIPLAB_UNIT_TESTS_ONLY)
     griplab_warnings(${name})
   endforeach()
   # The contact force QP beside its peers: Ipopt (interior point) and CGAL (exact).
-  pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
-  target_link_libraries(contact_force_qp_bench PRIVATE PkgConfig::IPOPT CGAL::CGAL)
+  # Only libipopt itself: the shared library carries its own dependencies, while ipopt.pc
+  # also names -llapack -lblas, whose development links Debian's package does not install.
+  pkg_check_modules(IPOPT REQUIRED ipopt)
+  find_library(GRIPLAB_IPOPT_LIB NAMES ipopt HINTS ${IPOPT_LIBRARY_DIRS} REQUIRED)
+  target_include_directories(contact_force_qp_bench SYSTEM PRIVATE ${IPOPT_INCLUDE_DIRS})
+  target_compile_options(contact_force_qp_bench PRIVATE ${IPOPT_CFLAGS_OTHER})
+  target_link_libraries(contact_force_qp_bench PRIVATE ${GRIPLAB_IPOPT_LIB} CGAL::CGAL)
 endif()

@@ -62,9 +62,24 @@ TEST(HandCard, AnArticulatedHandRefusesGripPolicyKeys) {
       const Experiment e(load_experiment(file, {set}));
       ADD_FAILURE() << set << " was accepted";
     } catch (const InputError& err) {
-      EXPECT_NE(std::string(err.what()).find("pre-computed squeeze"), std::string::npos) << err.what();
+      EXPECT_NE(std::string(err.what()).find("precomputed_squeeze"), std::string::npos) << err.what();
     }
   }
+}
+
+TEST(HandCard, AnArticulatedHandTakesItsHandPolicysKeysOnly) {
+  const test::TempDir dir;
+  const auto file = write_experiment_file(dir, "[experiment]\nname = \"e\"\n[hand]\ncard = \"leap_hand\"\n");
+  const Experiment tdg(load_experiment(file, {"policy.name=tacdexgrasp", "policy.kp=0.2"}));
+  const ResolvedTrial r = tdg.resolve(0);
+  EXPECT_EQ(r.policy_name, "tacdexgrasp");
+  EXPECT_EQ(r.policy_params.at("kp"), 0.2);
+  for (const char* set : {"policy.K_L=2", "force_controller.Kp_per_s=3", "policy.facets=2"}) {
+    EXPECT_THROW(Experiment(load_experiment(file, {"policy.name=tacdexgrasp", set})), InputError) << set;
+  }
+  // A comparison names each policy's keys under it; the squeeze's groups skip TacDexGrasp's.
+  const Experiment squeeze(load_experiment(file, {"policy.tacdexgrasp.kp=0.2"}));
+  EXPECT_EQ(squeeze.resolve(0).policy_name, "precomputed_squeeze");
 }
 
 }  // namespace
