@@ -18,6 +18,9 @@ namespace griplab::engine {
 struct TactileContact {
   Eigen::Vector3d p_P = Eigen::Vector3d::Zero();  ///< contact point on the pad, pad frame [m]
   Eigen::Vector3d f_P = Eigen::Vector3d::Zero();  ///< force on the pad, pad frame [N]
+  /// Unit contact normal from the object into the pad, pad frame: -z_P for a flat pad face,
+  /// tilted where a rounded fingertip touches with its side.
+  Eigen::Vector3d n_P = -Eigen::Vector3d::UnitZ();
   int taxel = -1;                                 ///< taxel index, row-major (z rows, y columns)
 
   [[nodiscard]] double normal_N() const { return -f_P.z(); }

@@ -275,6 +275,7 @@ void HandScene::tactile_contacts(int sensor, std::vector<TactileContact>& out) c
     TactileContact t;
     t.p_P = T_T_W * c.p_W;
     t.f_P = T_T_W.linear() * c.f_W();
+    t.n_P = T_T_W.linear() * c.n_W;  // from the object into the fingertip
     out.push_back(t);
   }
 }

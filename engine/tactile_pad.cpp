@@ -8,12 +8,15 @@ namespace griplab::engine {
 PadTotals pad_totals(std::span<const TactileContact> contacts) {
   PadTotals t;
   Eigen::Vector3d moment = Eigen::Vector3d::Zero();
+  Eigen::Vector3d normals = Eigen::Vector3d::Zero();
   for (const TactileContact& c : contacts) {
     t.normal_N += c.normal_N();
     t.shear_P += c.shear_P();
     moment += c.normal_N() * c.p_P;
+    normals += std::max(c.normal_N(), 0.0) * c.n_P;
   }
   if (t.normal_N > 0.0) t.cop_P = moment / t.normal_N;
+  if (normals.norm() > 0.0) t.n_P = normals.normalized();
   return t;
 }
 

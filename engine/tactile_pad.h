@@ -22,6 +22,9 @@ struct PadTotals {
   double normal_N = 0.0;                              ///< total normal force, >= 0 pressed
   Eigen::Vector2d shear_P = Eigen::Vector2d::Zero();  ///< total shear on the pad, P x and y
   Eigen::Vector3d cop_P = Eigen::Vector3d::Zero();    ///< centre of pressure; zero if unloaded
+  /// The contacts' normal (from the object into the pad), weighted by their normal forces and
+  /// normalized; -z_P if unloaded. Reported as is: a geometric reading, without noise.
+  Eigen::Vector3d n_P = -Eigen::Vector3d::UnitZ();
 };
 
 /// Ideal totals of a pad's contacts.

@@ -90,7 +90,7 @@ double draw(const RandomDraw& d, const FlatConfig& cfg, engine::Rng& rng, Config
                          ": a relative draw needs a nominal number (from the card or file)");
       }
       const double nominal = std::get<double>(it->second.value);
-      return nominal * rng.uniform(1.0 - d.a, 1.0 + d.a);
+      return std::clamp(nominal * rng.uniform(1.0 - d.a, 1.0 + d.a), d.min, d.max);
     }
     case DistributionKind::uniform: return rng.uniform(d.a, d.b);
     case DistributionKind::log_uniform:
@@ -109,7 +109,7 @@ double support_end(const RandomDraw& d, const FlatConfig& cfg, bool high) {
   switch (d.kind) {
     case DistributionKind::relative: {
       const double nominal = std::get<double>(cfg.at(d.key).value);  // draw() checked it
-      return nominal * (high ? 1.0 + d.a : 1.0 - d.a);
+      return std::clamp(nominal * (high ? 1.0 + d.a : 1.0 - d.a), d.min, d.max);
     }
     case DistributionKind::uniform:
     case DistributionKind::log_uniform: return high ? d.b : d.a;

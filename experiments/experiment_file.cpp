@@ -155,7 +155,9 @@ RandomDraw parse_draw(const std::filesystem::path& file, const std::string& key,
   for (const auto& [field, unused] : t) {
     const std::string f(field.str());
     const bool bound = f == "min" || f == "max";
-    if (bound && !t.contains("normal")) fail(d.origin, key, f + " applies to a normal draw only");
+    if (bound && !t.contains("normal") && !t.contains("relative")) {
+      fail(d.origin, key, f + " applies to a normal or relative draw only");
+    }
     if (!bound && f != "relative" && f != "uniform" && f != "log_uniform" && f != "normal" &&
         f != "choice") {
       fail(d.origin, key, "unknown field '" + f + "' in a draw");
@@ -166,6 +168,9 @@ RandomDraw parse_draw(const std::filesystem::path& file, const std::string& key,
     const auto r = t["relative"].value<double>();
     if (!r || !(*r >= 0.0 && *r < 1.0)) fail(d.origin, key, "relative needs a number in [0, 1)");
     d.a = *r;
+    d.min = t["min"].value<double>().value_or(d.min);
+    d.max = t["max"].value<double>().value_or(d.max);
+    if (!(d.max >= d.min)) fail(d.origin, key, "relative needs min <= max");
   } else if (t.contains("uniform")) {
     d.kind = DistributionKind::uniform;
     pair("uniform", d.a, d.b);

@@ -8,7 +8,7 @@
 //   [report]      table = "bands" (a paper-layout table appended to summary.md), key = "...",
 //                 trace_trials = [i, j, ...] (trials whose force traces are overlaid in
 //                 plots/traces.svg after a run, experiments/trace_overlay.h)
-//   [random]      per-trial draws: "key" = { relative = r } | { uniform = [lo, hi] } |
+//   [random]      per-trial draws: "key" = { relative = r, min = lo, max = hi } | { uniform = [lo, hi] } |
 //                 { normal = [mean, std], min = lo, max = hi } | { log_uniform = [lo, hi] } |
 //                 { choice = [a, b, ...] }
 //
@@ -38,7 +38,7 @@ struct RandomDraw {
   DistributionKind kind = DistributionKind::uniform;
   double a = 0.0;  ///< relative: half-width fraction; uniform/log_uniform: lo; normal: mean
   double b = 0.0;  ///< uniform/log_uniform: hi; normal: std
-  double min = -1e300;  ///< normal: clamp bounds
+  double min = -1e300;  ///< normal, relative: clamp bounds
   double max = 1e300;
   std::vector<ConfigValue> choices;
   std::string origin;

@@ -53,6 +53,10 @@ class HandLift final {
   void build_finger_directions();
   void enter(Phase next) {
     if (phase_ == Phase::settle && next != Phase::settle) record_others();
+    if (policy_ && next == Phase::lift) {
+      q_command_ = closed_posture();
+      policy_->start(scene_.hand().joints().q, q_command_);
+    }
     phase_ = next;
     phase_start_s_ = scene_.time_s();
   }
@@ -79,7 +83,7 @@ class HandLift final {
   void run_policy(long k);
   /// The pre-computed squeeze's joint targets: q_pre + sum_f s_f delta_f.
   [[nodiscard]] Eigen::VectorXd closed_posture() const;
-  [[nodiscard]] bool policy_commands() const { return policy_ && phase_ != Phase::settle && phase_ != Phase::close; }
+  [[nodiscard]] bool policy_commands() const { return policy_ && is_lifted(phase_); }
   void finish();
   /// Finger f's normal target from the hand policy (along its sensor's z), NaN without one.
   [[nodiscard]] double target_normal_N(int f) const;
@@ -186,10 +190,6 @@ void HandLift::advance_phase() {
   const bool thumb = thumb_ < 0 || touching_[static_cast<std::size_t>(thumb_)];
   if (touching_count() >= 2 && thumb) {
     enter(Phase::squeeze);
-    if (policy_) {
-      q_command_ = closed_posture();
-      policy_->start(scene_.hand().joints().q, q_command_);
-    }
   } else {
     m_.invalid_reason = "the fingers did not reach the object within protocol.close_timeout_s";
     enter(Phase::done);
@@ -200,7 +200,7 @@ void HandLift::command(double in_phase_s) {
   for (int f = 0; f < fingers_; ++f) {
     const auto i = static_cast<std::size_t>(f);
     if (phase_ == Phase::close && !touching_[i]) s_[i] += pr_.squeeze_rate_per_s * dt_;
-    if (phase_ == Phase::squeeze && touching_[i]) {
+    if (phase_ == Phase::squeeze && touching_[i] && !policy_) {
       const double ramp = pr_.squeeze_s > 0.0 ? cosine_blend(in_phase_s / pr_.squeeze_s) : 1.0;
       s_[i] = s_touch_[i] + pr_.squeeze_extra * ramp;
     }

@@ -22,10 +22,9 @@
 // Measures (TrialMetrics::measures): the static-hold checks of hold_checks.h.
 //
 // With a hand policy (`policy.name` = "tacdexgrasp", policies/hand_policy.h) the close is the
-// same (Algorithm 1's grasping stage), and from its end on the policy commands the joints every
-// policy.period_s (Algorithm 1's transport loop): through the squeeze phase, which then is a
-// rest of squeeze_s with the arm still while the force loop settles, the lift, the transport
-// and the hold. It reads the sampled tactile sensors, the joint positions (ideal encoders), each
+// same (Algorithm 1's grasping stage); the squeeze phase then adds nothing (the fingers hold
+// where they touched, for squeeze_s), and from the start of the lift the policy commands the
+// joints every policy.period_s (Algorithm 1's transport loop): lift, transport and hold. It reads the sampled tactile sensors, the joint positions (ideal encoders), each
 // fingertip sensor's Jacobian from the hand model, and the commanded hand acceleration (the
 // second difference of the arm's targets).
 

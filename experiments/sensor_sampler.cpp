@@ -62,6 +62,7 @@ const policies::Observation& SensorSampler::observation(double t_s) {
     policies::TactileObservation& o = observation_.tactile[i];
     o.normal_N = tactile_[i].normal_N;
     o.shear_T = tactile_[i].shear_P;
+    o.contact_normal_T = -tactile_[i].n_P;
     o.T_W_T = T_W_T_[i];
   }
   return observation_;

@@ -17,6 +17,9 @@ void require(bool ok, const char* what) {
 GraspStateEstimator::GraspStateEstimator(const GraspStateEstimatorSettings& settings) : settings_(settings) {
   require(settings.mu_min > 0.0 && std::isfinite(settings.mu_min), "mu_min must be finite and > 0");
   require(settings.mu_init >= settings.mu_min && std::isfinite(settings.mu_init), "mu_init must be >= mu_min");
+  require(settings.mu_max >= settings.mu_init && std::isfinite(settings.mu_max), "mu_max must be finite and >= mu_init");
+  require(settings.ratio_min_normal_N >= 0.0 && std::isfinite(settings.ratio_min_normal_N),
+          "ratio_min_normal_N must be finite and >= 0");
   require(settings.G_init_N >= 0.0 && std::isfinite(settings.G_init_N), "G_init must be finite and >= 0");
   require(settings.mu_window >= 1 && settings.mu_window <= kMaxWindow, "mu_window must be in [1, 100000]");
   require(settings.G_window >= 1 && settings.G_window <= kMaxWindow, "G_window must be in [1, 100000]");
@@ -27,8 +30,11 @@ GraspStateEstimator::GraspStateEstimator(const GraspStateEstimatorSettings& sett
 }
 
 void GraspStateEstimator::reset() {
-  mu_ring_.clear();
-  G_ring_.clear();
+  // The windows start full of the initial values (Algorithm 1's Init: mu^0 = mu_init,
+  // G^0 = G_init): a measurement moves mu and G by its share of the window only.
+  std::fill(mu_ring_.values.begin(), mu_ring_.values.end(), settings_.mu_init);
+  std::fill(G_ring_.values.begin(), G_ring_.values.end(), Eigen::Vector3d(0.0, 0.0, settings_.G_init_N));
+  mu_ring_.next = G_ring_.next = 0;
   mu_hat_ = settings_.mu_init;
   G_hat_W_ = Eigen::Vector3d(0.0, 0.0, settings_.G_init_N);
   mu_ = mu_hat_;
@@ -40,7 +46,9 @@ void GraspStateEstimator::update(std::span<const MeasuredContact> in_touch, doub
     double ratio = 0.0;
     Eigen::Vector3d sum_W = Eigen::Vector3d::Zero();
     for (const MeasuredContact& c : in_touch) {
-      if (c.normal_N > 0.0) ratio = std::max(ratio, c.tangential_N.norm() / c.normal_N);
+      if (c.normal_N >= settings_.ratio_min_normal_N && c.normal_N > 0.0) {
+        ratio = std::max(ratio, c.tangential_N.norm() / c.normal_N);
+      }
       sum_W += c.f_W;
     }
     const double g = settings_.gravity_m_s2;
@@ -52,11 +60,11 @@ void GraspStateEstimator::update(std::span<const MeasuredContact> in_touch, doub
   push(mu_ring_, mu_hat_);
   push(G_ring_, G_hat_W_);
   double mu_max = 0.0;
-  for (size_t i = 0; i < mu_ring_.count; ++i) mu_max = std::max(mu_max, mu_ring_.values[i]);
+  for (const double mu : mu_ring_.values) mu_max = std::max(mu_max, mu);
   Eigen::Vector3d G_sum = Eigen::Vector3d::Zero();
-  for (size_t i = 0; i < G_ring_.count; ++i) G_sum += G_ring_.values[i];
-  mu_ = std::max(mu_max, settings_.mu_min);
-  G_W_ = G_sum / static_cast<double>(G_ring_.count);
+  for (const Eigen::Vector3d& G : G_ring_.values) G_sum += G;
+  mu_ = std::clamp(mu_max, settings_.mu_min, settings_.mu_max);
+  G_W_ = G_sum / static_cast<double>(G_ring_.values.size());
 }
 
 }  // namespace griplab::policies

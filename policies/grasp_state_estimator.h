@@ -10,10 +10,14 @@
 // f_i are the forces the fingers exert ON THE OBJECT, world axes; G is therefore the force the
 // contacts must supply (the weight's opposite), as policies/contact_force_qp.h takes it. With
 // a = 0 it is the measured load; under an upward acceleration a the fingers carry m (g + a) and
-// the factor recovers m g. Before the first update mu = mu_init and G = G_init along +z. A step
+// the factor recovers m g. The windows start full of the initial values, mu_init and G_init
+// along +z (Algorithm 1's Init): a window's worth of measurements replaces them. A step
 // with no contact in touch repeats the last mu_hat and G_hat (nothing was measured). mu is
-// never below mu_min: a grasp that carries no tangential load (the object still on the table)
-// measures mu_hat = 0, which says nothing about the friction there is.
+// kept within [mu_min, mu_max]: a grasp that carries no tangential load (the object still on
+// the table) measures mu_hat = 0, which says nothing about the friction there is; and only
+// contacts pressing at least ratio_min_normal_N enter mu_hat, because a light touch's ratio is
+// the sensor's noise over a small normal force (a 0.03 N touch with 0.1 N of shear noise reads
+// "mu = 3").
 //
 // Windows are rings allocated once; an update does not allocate.
 
@@ -29,6 +33,10 @@ namespace griplab::policies {
 struct GraspStateEstimatorSettings {
   double mu_init = 0.5;      ///< mu before the first update [-]
   double mu_min = 0.2;       ///< floor of mu [-]
+  double mu_max = 1.5;       ///< ceiling of mu [-]
+  /// Contacts pressing less than this do not enter mu_hat: the ratio of a light touch is the
+  /// sensor's noise over a small number [N].
+  double ratio_min_normal_N = 0.1;
   double G_init_N = 0.5;     ///< |G| before the first update, along +z [N]
   int mu_window = 20;        ///< samples in mu's maximum window (>= 1)
   int G_window = 20;         ///< samples in G's average window (>= 1)
@@ -59,22 +67,16 @@ class GraspStateEstimator final {
 
  private:
   GraspStateEstimatorSettings settings_;
-  /// The last values.size() samples (fewer before the ring is full).
+  /// The last values.size() samples (the initial value where none was measured yet).
   template <class T>
   struct Ring {
     std::vector<T> values;
     size_t next = 0;
-    size_t count = 0;
-    void clear() {
-      next = 0;
-      count = 0;
-    }
   };
   template <class T>
   static void push(Ring<T>& ring, const T& value) {
     ring.values[ring.next] = value;
     ring.next = (ring.next + 1) % ring.values.size();
-    ring.count = std::min(ring.count + 1, ring.values.size());
   }
 
   Ring<double> mu_ring_;

@@ -26,6 +26,10 @@ struct TactileObservation {
   double normal_N = 0.0;                                    ///< compressive normal force, >= 0
   Eigen::Vector2d shear_T = Eigen::Vector2d::Zero();        ///< (f_T.x, f_T.y) [N]
   Eigen::Isometry3d T_W_T = Eigen::Isometry3d::Identity();  ///< sensor pose at the sample
+  /// Unit contact normal from the sensor into the object, frame T: z_T on a flat face, tilted
+  /// where a rounded fingertip touches with its side (a shape-sensing pad such as Tac3D
+  /// measures it).
+  Eigen::Vector3d contact_normal_T = Eigen::Vector3d::UnitZ();
 
   /// The measured force on the sensor in world frame [N].
   [[nodiscard]] Eigen::Vector3d f_W() const {

@@ -1,5 +1,6 @@
 #include "policies/tacdexgrasp.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -18,6 +19,8 @@ GraspStateEstimatorSettings estimator_settings(const TacDexGraspParams& p) {
   GraspStateEstimatorSettings s;
   s.mu_init = p.mu_init;
   s.mu_min = p.mu_min;
+  s.mu_max = p.mu_max;
+  s.ratio_min_normal_N = p.ratio_min_normal_N;
   s.G_init_N = p.G_init_N;
   s.mu_window = static_cast<int>(p.mu_window);
   s.G_window = static_cast<int>(p.G_window);
@@ -34,6 +37,18 @@ ContactForceQpSettings qp_settings(const TacDexGraspParams& p) {
 }
 
 }  // namespace
+
+Eigen::Matrix3d contact_frame_W(const TactileObservation& t) {
+  const Eigen::Matrix3d& R_WT = t.T_W_T.linear();
+  const Eigen::Vector3d n_W = (R_WT * t.contact_normal_T).normalized();
+  // d: the sensor's x_T in the contact's tangent plane (its y_T where x_T is along n).
+  Eigen::Vector3d d_W = R_WT.col(0) - R_WT.col(0).dot(n_W) * n_W;
+  if (d_W.norm() < 1e-6) d_W = R_WT.col(1) - R_WT.col(1).dot(n_W) * n_W;
+  d_W.normalize();
+  Eigen::Matrix3d R_WC;
+  R_WC << n_W, d_W, n_W.cross(d_W);
+  return R_WC;
+}
 
 std::vector<std::string> TacDexGraspParams::validate() const {
   std::vector<std::string> errors = check_fields(*this);
@@ -54,6 +69,9 @@ std::vector<std::string> TacDexGraspParams::validate() const {
   }
   if (mu_init < mu_min) {
     errors.push_back(detail::cross_field_error(kKeyPrefix, "mu_init", mu_init, ">=", "mu_min", mu_min));
+  }
+  if (mu_max < mu_init) {
+    errors.push_back(detail::cross_field_error(kKeyPrefix, "mu_max", mu_max, ">=", "mu_init", mu_init));
   }
   return errors;
 }
@@ -113,13 +131,12 @@ void TacDexGrasp::read_contacts(const HandObservation& o) {
   for (size_t s = 0; s < o.sensors.tactile.size() && touching_.size() < static_cast<size_t>(kMaxQpContacts); ++s) {
     const TactileObservation& t = o.sensors.tactile[s];
     if (t.normal_N < params_.contact_threshold_N) continue;
-    const Eigen::Matrix3d& R_WT = t.T_W_T.linear();
-    Eigen::Matrix3d R_WC;
-    R_WC << R_WT.col(2), R_WT.col(0), R_WT.col(1);  // n = z_T, d = x_T, c = y_T
-    const Eigen::Vector3d x_C(t.normal_N, -t.shear_T.x(), -t.shear_T.y());
+    const Eigen::Matrix3d R_WC = contact_frame_W(t);
+    const Eigen::Vector3d f_W = -t.f_W();  // the finger's force on the object
+    const Eigen::Vector3d x_C = R_WC.transpose() * f_W;
     touching_.push_back(static_cast<int>(s));
     R_WC_.push_back(R_WC);
-    measured_.push_back(MeasuredContact{t.normal_N, x_C.tail<2>(), R_WC * x_C});
+    measured_.push_back(MeasuredContact{std::max(x_C.x(), 0.0), x_C.tail<2>(), f_W});
   }
 }
 
@@ -157,11 +174,14 @@ const Eigen::VectorXd& TacDexGrasp::update(const HandObservation& o) {
   read_contacts(o);
   estimator_.update(measured_, o.hand_acceleration_W.z());
   solve_targets();
-  // Eq. 6 over the fingers in touch: their Jacobians and force errors, on the object.
+  // Eq. 6 over the fingers in touch, on their normal force only: the tangential force is the
+  // passive effect of the normal one (Section 2.1), and pushing a fingertip along the surface
+  // to make it would slide the finger.
   for (size_t k = 0; k < touching_.size(); ++k) {
     const auto s = static_cast<size_t>(touching_[k]);
+    const Eigen::Vector3d n_W = R_WC_[k].col(0);
     errors_[k].J_W = o.J_W[s];
-    errors_[k].error_W = step_.target_W[s] - measured_[k].f_W;
+    errors_[k].error_W = (n_W.dot(step_.target_W[s] - measured_[k].f_W)) * n_W;
   }
   q_command_ = controller_.update(o.q, std::span<const FingerForceError>(errors_.data(), touching_.size()));
   return q_command_;

@@ -7,10 +7,18 @@
 //   f^t_target       <- QP(n^t, mu^t, G^t, f^{t-1}_target)      Eqs. 2-4 (contact_force_qp.h)
 //   q_control        <- ContactForceController(f_current, f_target)   Eq. 6
 //
-// Contact frames from the sensors (observation.h): the inward normal n = z_T (from the sensor
-// towards the object), tangents d = x_T, c = y_T, so R_WC = [z_T x_T y_T] and a reading (on the
-// sensor) becomes the finger's force on the object x_C = (normal_N, -shear_T). Eq. 4's tactile
-// bound is |shear_T| / mu^t (policy.tactile_lower_bound = 0 drops it: Eqs. 1-3 only).
+// Eq. 6 tracks the normal force: each finger's error is (n . f_target - normal_N) n. The paper
+// says why (Section 2.1): "the tangential contact force acts like a passive effect of the
+// normal contact force, which is not directly controllable. We can only use a PID controller
+// to track the target normal force." The QP's tangential targets matter through the cone and
+// the balance they make the normal targets satisfy.
+//
+// Contact frames from the sensors (observation.h, contact_frame_W): n is the measured contact
+// normal (from the sensor into the object; z_T on a flat face, tilted where a rounded tip
+// touches with its side), d the sensor's x_T in the tangent plane, c = n x d. A reading (the
+// force on the sensor) becomes the finger's force on the object, -f_W(), in that frame. Eq. 4's
+// tactile bound is its tangential part over mu^t (policy.tactile_lower_bound = 0 drops it:
+// Eqs. 1-3 only).
 // policy.estimate = 0 keeps mu = mu_init and G = G_init along +z (no estimation). f^{t-1} of a
 // finger that was in touch is its last target turned into its present contact frame; of a
 // finger that just touched, its reading. Fingers out of touch drop out of the QP and the
@@ -38,13 +46,19 @@ struct TacDexGraspParams {
   double facets = 8.0;              ///< friction pyramid facets, an integer in [3, 64]
   double mu_init = 0.5;             ///< [1]
   double mu_min = 0.2;              ///< floor of the estimated mu [1]
-  double G_init_N = 0.3;            ///< |G| before the first estimate, along +z [N]
-  double mu_window = 20.0;          ///< samples in mu's maximum window, an integer >= 1
-  double G_window = 20.0;           ///< samples in G's average window, an integer >= 1
+  double mu_max = 1.5;              ///< ceiling of the estimated mu [1]
+  double ratio_min_normal_N = 0.1;  ///< contacts pressing less do not enter mu's estimate [N]
+  double G_init_N = 1.0;            ///< |G| before the first estimate, along +z [N]: a 100 g weight
+  double mu_window = 100.0;         ///< samples in mu's maximum window, an integer >= 1 (0.5 s)
+  double G_window = 100.0;          ///< samples in G's average window, an integer >= 1 (0.5 s)
+  // Gains from the loop's model: a position servo of stiffness K turns a command offset
+  // kp J^T e into a fingertip force change of about K kp e, whatever the finger's lever. With
+  // the LEAP card's K = 3 N m/rad, kp = 0.1 is a proportional loop gain of 0.3, and ki = 10 an
+  // integral time constant 1/(K ki) = 33 ms (0.15 of the error per 5 ms period).
   double kp = 0.1;                  ///< Eq. 6 [rad/(N m)]
-  double ki = 2.0;                  ///< Eq. 6 [rad/(N m s)]
+  double ki = 10.0;                 ///< Eq. 6 [rad/(N m s)]
   double kd = 0.0;                  ///< Eq. 6 [rad s/(N m)]
-  double contact_threshold_N = 0.05;  ///< a fingertip is in touch at this normal force [N]
+  double contact_threshold_N = 0.02;  ///< a fingertip is in touch at this normal force [N]
   double tactile_lower_bound = 1.0;   ///< Eq. 4 on (1) or off (0)
   double estimate = 1.0;              ///< estimate mu and G (1) or keep mu_init, G_init (0)
 
@@ -64,6 +78,10 @@ struct TacDexGraspParams {
                       ValidRange::positive()},
         ParamField<P>{"mu_min", &P::mu_min, "1", "floor of the estimated friction coefficient",
                       ValidRange::positive()},
+        ParamField<P>{"mu_max", &P::mu_max, "1", "ceiling of the estimated friction coefficient",
+                      ValidRange::positive()},
+        ParamField<P>{"ratio_min_normal_N", &P::ratio_min_normal_N, "N",
+                      "contacts pressing less do not enter the friction estimate", ValidRange::non_negative()},
         ParamField<P>{"G_init_N", &P::G_init_N, "N", "load before the first estimate, along +z",
                       ValidRange::non_negative()},
         ParamField<P>{"mu_window", &P::mu_window, "1", "samples of mu's maximum window (integer)",
@@ -85,6 +103,9 @@ struct TacDexGraspParams {
   /// Every bad field as "policy.<key> = <value>: must be ..."; empty when valid.
   [[nodiscard]] std::vector<std::string> validate() const;
 };
+
+/// The contact frame of a reading, world axes: columns n (into the object), d, c (header).
+[[nodiscard]] Eigen::Matrix3d contact_frame_W(const TactileObservation& reading);
 
 /// What the last update decided, for traces and tests.
 struct TacDexGraspStep {

@@ -137,5 +137,16 @@ TEST(TactilePad, TotalsAndCentreOfPressure) {
   EXPECT_EQ(pad_totals({}).cop_P, Eigen::Vector3d::Zero());
 }
 
+TEST(PadTotals, ContactNormalIsTheNormalForceWeightedMean) {
+  std::vector<TactileContact> contacts(2);
+  contacts[0].f_P = {0.0, 0.0, -1.0};
+  contacts[0].n_P = Eigen::Vector3d(0.6, 0.0, -0.8);
+  contacts[1].f_P = {0.0, 0.0, -3.0};
+  contacts[1].n_P = Eigen::Vector3d(0.0, 0.0, -1.0);
+  const Eigen::Vector3d expected = Eigen::Vector3d(0.6, 0.0, -0.8 - 3.0).normalized();
+  EXPECT_LT((pad_totals(contacts).n_P - expected).norm(), 1e-15);
+  EXPECT_EQ(pad_totals({}).n_P, Eigen::Vector3d(0.0, 0.0, -1.0)) << "unloaded: the pad's face";
+}
+
 }  // namespace
 }  // namespace griplab::engine

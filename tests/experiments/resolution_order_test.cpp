@@ -72,5 +72,21 @@ TEST(Resolution, RandomDrawWinsOverTheGridAndStaysInItsSupport) {
   EXPECT_NE(e.resolve(5).inputs.scene.object.mu, e.resolve(6).inputs.scene.object.mu);
 }
 
+TEST(Resolution, ARelativeDrawStaysWithinItsBounds) {
+  const test::TempDir dir;
+  const std::string text = std::string(kBase) + R"([random]
+"object.mass_kg" = { relative = 0.5, min = 0.08, max = 0.12 }
+)";
+  const Experiment e(load_experiment(write_experiment_file(dir, text), {}));
+  bool high = false;
+  for (std::uint64_t t = 0; t < e.trial_count(); ++t) {
+    const double m = e.resolve(t).inputs.scene.object.mass_kg;
+    EXPECT_GE(m, 0.08);
+    EXPECT_LE(m, 0.12);
+    high = high || m == 0.12;
+  }
+  EXPECT_TRUE(high) << "+-50 % around grid points of 0.1-0.3 kg reaches the upper bound";
+}
+
 }  // namespace
 }  // namespace griplab::experiments

@@ -45,8 +45,9 @@ TEST(GraspStateEstimator, MuIsTheMaximumAndGTheMeanOfTheirWindows) {
   GraspStateEstimator e(s);
   const std::vector<double> ratios{0.3, 0.9, 0.4, 0.2, 0.1, 0.05};
   const std::vector<double> loads{1.0, 2.0, 3.0, 4.0, 5.0, 6.0};
-  const std::vector<double> mu_expected{0.3, 0.9, 0.9, 0.9, 0.4, 0.2};
-  const std::vector<double> G_expected{1.0, 1.5, 2.0, 2.5, 3.5, 4.5};
+  // The windows start full of mu_init = 0.5 and G_init = 0.5 N.
+  const std::vector<double> mu_expected{0.5, 0.9, 0.9, 0.9, 0.4, 0.2};
+  const std::vector<double> G_expected{(1.0 + 1.5) / 4, (3.0 + 1.0) / 4, (6.0 + 0.5) / 4, 2.5, 3.5, 4.5};
   for (size_t k = 0; k < ratios.size(); ++k) {
     const std::vector<MeasuredContact> one{contact(1.0, ratios[k], {0.0, 0.0, loads[k]})};
     e.update(one, 0.0);
@@ -64,8 +65,25 @@ TEST(GraspStateEstimator, MuHasAFloorAndAStepWithoutContactRepeatsTheLastEstimat
   e.update(no_shear, 0.0);
   e.update(no_shear, 0.0);
   EXPECT_EQ(e.mu(), 0.25) << "no tangential load says nothing about friction";
+  EXPECT_NEAR(e.G_W().z(), 0.8, kTight) << "the initial values have left the window";
   e.update({}, 0.0);
   EXPECT_NEAR(e.G_W().z(), 0.8, kTight);
+}
+
+TEST(GraspStateEstimator, LightTouchesDoNotEnterMuAndMuHasACeiling) {
+  GraspStateEstimatorSettings s;
+  s.mu_window = s.G_window = 1;
+  s.ratio_min_normal_N = 0.1;
+  s.mu_max = 1.5;
+  GraspStateEstimator e(s);
+  // A 0.03 N touch reading 0.1 N of shear (noise) and a firm contact at ratio 0.4.
+  const std::vector<MeasuredContact> touch_and_grip{contact(0.03, 0.1, {0.0, 0.0, 0.1}), contact(1.0, 0.4, {0.0, 0.0, 0.4})};
+  e.update(touch_and_grip, 0.0);
+  EXPECT_NEAR(e.mu(), 0.4, kTight);
+  EXPECT_NEAR(e.G_W().z(), 0.5, kTight) << "the light touch still carries load";
+  const std::vector<MeasuredContact> sticky{contact(1.0, 3.0, {0.0, 0.0, 3.0})};
+  e.update(sticky, 0.0);
+  EXPECT_EQ(e.mu(), 1.5);
 }
 
 TEST(GraspStateEstimator, ResetReturnsToTheStartBitForBit) {

@@ -37,6 +37,7 @@ HandObservation pair_observation(double normal_N, double shear_up_N) {
   Eigen::Matrix<double, 3, Eigen::Dynamic> J0 = Eigen::Matrix<double, 3, Eigen::Dynamic>::Zero(3, kJoints);
   Eigen::Matrix<double, 3, Eigen::Dynamic> J1 = J0;
   J0(0, 0) = 0.05;   // joint 0 moves sensor 0 along +x, 0.05 m per rad
+  J0(2, 1) = 0.03;   // joint 1 moves it up, along its surface
   J1(0, 2) = -0.05;  // joint 2 moves sensor 1 along -x
   o.J_W = {J0, J1};
   return o;
@@ -67,6 +68,22 @@ TEST(TacDexGrasp, TargetsAreTheQpOfTheSensorFrames) {
   EXPECT_LT((step.target_W[1] - Eigen::Vector3d(-tau / a, 0.0, tau)).norm(), kTight) << "pushes -x, lifts";
 }
 
+TEST(TacDexGrasp, TheContactFrameFollowsTheMeasuredContactNormal) {
+  TactileObservation flat = sensor(1.0, 1.0, 0.0);
+  Eigen::Matrix3d R = contact_frame_W(flat);
+  EXPECT_LT((R.col(0) - Eigen::Vector3d::UnitX()).norm(), kTight) << "n = z_T on a flat face";
+  EXPECT_LT((R.col(1) - Eigen::Vector3d::UnitZ()).norm(), kTight) << "d = x_T";
+  // Touching with the tip's side: the normal 30 degrees from z_T towards x_T.
+  TactileObservation side = flat;
+  side.contact_normal_T = Eigen::Vector3d(std::sin(M_PI / 6), 0.0, std::cos(M_PI / 6));
+  R = contact_frame_W(side);
+  const Eigen::Vector3d n_W = flat.T_W_T.linear() * side.contact_normal_T;
+  EXPECT_LT((R.col(0) - n_W).norm(), kTight);
+  EXPECT_LT((R.transpose() * R - Eigen::Matrix3d::Identity()).norm(), kTight);
+  EXPECT_NEAR(R.determinant(), 1.0, kTight);
+  EXPECT_NEAR(R.col(1).dot(n_W), 0.0, kTight) << "d in the tangent plane";
+}
+
 TEST(TacDexGrasp, TheMeasuredShearSetsALowerBoundOnTheNormalTarget) {
   TacDexGraspParams p = fixed_estimates();
   p.tactile_lower_bound = 1.0;
@@ -76,7 +93,7 @@ TEST(TacDexGrasp, TheMeasuredShearSetsALowerBoundOnTheNormalTarget) {
   for (const Eigen::Vector3d& f : policy.last_step().target_W) EXPECT_GE(std::abs(f.x()), 1.2 / 0.8 - kTight);
 }
 
-TEST(TacDexGrasp, CommandsAreEquationSixOnTheFingersInTouch) {
+TEST(TacDexGrasp, CommandsAreEquationSixOnTheNormalForceOfTheFingersInTouch) {
   TacDexGraspParams p = fixed_estimates();
   p.kp = 0.2;
   p.ki = 3.0;
@@ -87,11 +104,14 @@ TEST(TacDexGrasp, CommandsAreEquationSixOnTheFingersInTouch) {
   const TacDexGraspStep& step = policy.last_step();
   EXPECT_EQ(step.fingers_in_touch, 1);
   EXPECT_EQ(step.target_W[1], Eigen::Vector3d::Zero());
-  // The measured force on the object: sensor 0 pushes +x with 1 N.
-  const Eigen::Vector3d error = step.target_W[0] - Eigen::Vector3d(1.0, 0.0, 0.0);
+  // The measured force on the object: sensor 0 pushes +x with 1 N. Only the normal error
+  // drives the joints; the target's lift (tangential, +z) is the passive friction's.
+  ASSERT_GT(std::abs(step.target_W[0].z()), 0.1);
+  const Eigen::Vector3d error(step.target_W[0].x() - 1.0, 0.0, 0.0);
   const Eigen::VectorXd tau = o.J_W[0].transpose() * error;
   const Eigen::VectorXd expected = o.q + p.kp * tau + p.ki * p.period_s * tau;
   EXPECT_LT((q_command - expected).norm(), kTight);
+  EXPECT_EQ(q_command(1), 0.0) << "no push along the surface";
   EXPECT_EQ(q_command(2), 0.0) << "finger 1's joint is left alone";
 }
 
