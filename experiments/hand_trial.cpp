@@ -80,7 +80,7 @@ class HandLift final {
   void advance_phase();
   void command(double in_phase_s);
   /// The hand policy's turn: its observation, its update, its joint command.
-  void run_policy(long k);
+  void run_policy();
   /// The pre-computed squeeze's joint targets: q_pre + sum_f s_f delta_f.
   [[nodiscard]] Eigen::VectorXd closed_posture() const;
   [[nodiscard]] bool policy_commands() const { return policy_ && is_lifted(phase_); }
@@ -161,12 +161,12 @@ bool HandLift::before_step(long k) {
       s_touch_[i] = s_[i];
     }
   }
-  if (policy_commands() && k % policy_every_ == 0) run_policy(k);
+  if (policy_commands() && k % policy_every_ == 0) run_policy();
   command(scene_.time_s() - phase_start_s_);
   return true;
 }
 
-void HandLift::run_policy(long /*k*/) {
+void HandLift::run_policy() {
   observation_.sensors = sensors_.observation(scene_.time_s());
   observation_.q = scene_.hand().joints().q;
   for (int f = 0; f < fingers_; ++f) {

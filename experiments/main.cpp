@@ -3,6 +3,7 @@
 #include "engine/input_error.h"
 #include "experiments/experiment.h"
 #include "experiments/experiment_file.h"
+#include "experiments/hand_trial.h"
 #include "experiments/mpi_runner.h"
 #include "experiments/number_format.h"
 #include "experiments/paper_tables.h"
@@ -156,6 +157,10 @@ void print_keys() {
     std::cout << "force controller " << c.name << ":\n";
     print_param_keys("force_controller.", policies::force_controller_params(c.name));
   }
+  for (const auto& p : policies::list_hand_policies()) {
+    std::cout << "hand policy " << p.name << " (policy.KEY, or policy." << p.name << ".KEY):\n";
+    print_param_keys("policy.", policies::hand_policy_params(p.name));
+  }
 }
 
 int list(const std::string& what) {
@@ -194,6 +199,15 @@ int list(const std::string& what) {
     std::cout << "force controllers:\n";
     for (const auto& c : policies::list_force_controllers()) {
       std::cout << "  " << c.name << ": " << c.description << "\n";
+    }
+    std::cout << "hand policies (articulated hands; the default is " << kPrecomputedSqueeze
+              << ", the protocol's position-controlled squeeze):\n";
+    for (const auto& p : policies::list_hand_policies()) {
+      std::cout << "  " << p.name << ": " << p.description << "\n";
+      for (const auto& f : policies::hand_policy_params(p.name)) {
+        std::cout << "      policy." << f.key << " = " << format_number(f.default_value) << " ["
+                  << f.unit << "] " << f.description << "\n";
+      }
     }
   }
   if (what == "keys") print_keys();

@@ -59,7 +59,8 @@ std::vector<std::string> TacDexGraspParams::validate() const {
     }
   }
   for (const auto& [key, value] : {std::pair{"tactile_lower_bound", tactile_lower_bound},
-                                   std::pair{"estimate", estimate}}) {
+                                   std::pair{"estimate", estimate},
+                                   std::pair{"posture_reference", posture_reference}}) {
     if (value != 0.0 && value != 1.0) {
       errors.push_back(std::string(kKeyPrefix) + key + " = " + detail::format_value(value) + ": must be 0 or 1");
     }
@@ -104,6 +105,7 @@ void TacDexGrasp::reset() {
   step_ = TacDexGraspStep{};
   step_.target_W.assign(n, Eigen::Vector3d::Zero());
   q_command_.setZero();
+  q_start_.resize(0);
 }
 
 void TacDexGrasp::start(const Eigen::VectorXd& q, const Eigen::VectorXd& q_command) {
@@ -112,6 +114,7 @@ void TacDexGrasp::start(const Eigen::VectorXd& q, const Eigen::VectorXd& q_comma
     controller_.start_from(q, q_command);
   }
   q_command_ = q_command;
+  q_start_ = q;
 }
 
 void TacDexGrasp::check_observation(const HandObservation& o) const {
@@ -183,7 +186,8 @@ const Eigen::VectorXd& TacDexGrasp::update(const HandObservation& o) {
     errors_[k].J_W = o.J_W[s];
     errors_[k].error_W = (n_W.dot(step_.target_W[s] - measured_[k].f_W)) * n_W;
   }
-  q_command_ = controller_.update(o.q, std::span<const FingerForceError>(errors_.data(), touching_.size()));
+  const bool from_start = params_.posture_reference == 1.0 && q_start_.size() == o.q.size();
+  q_command_ = controller_.update(from_start ? q_start_ : o.q, std::span<const FingerForceError>(errors_.data(), touching_.size()));
   return q_command_;
 }
 

@@ -22,7 +22,9 @@
 // policy.estimate = 0 keeps mu = mu_init and G = G_init along +z (no estimation). f^{t-1} of a
 // finger that was in touch is its last target turned into its present contact frame; of a
 // finger that just touched, its reading. Fingers out of touch drop out of the QP and the
-// controller. At most kMaxQpContacts fingers.
+// controller. At most kMaxQpContacts fingers. policy.posture_reference = 1 replaces Eq. 6's
+// measured q by the posture at start(): a variant, not the paper's law, for the positional
+// stiffness that the law as printed lacks (README, "TacDexGrasp on the LEAP Hand").
 
 #include "policies/contact_force_controller.h"
 #include "policies/contact_force_qp.h"
@@ -61,6 +63,10 @@ struct TacDexGraspParams {
   double contact_threshold_N = 0.02;  ///< a fingertip is in touch at this normal force [N]
   double tactile_lower_bound = 1.0;   ///< Eq. 4 on (1) or off (0)
   double estimate = 1.0;              ///< estimate mu and G (1) or keep mu_init, G_init (0)
+  /// Eq. 6's reference: 0 = the measured q, as printed (the servos then hold forces, not a
+  /// posture); 1 = the joint positions when the policy started (the servos' stiffness holds
+  /// that posture, the PID adds the force correction).
+  double posture_reference = 0.0;
 
   static constexpr auto fields() {
     using P = TacDexGraspParams;
@@ -94,6 +100,9 @@ struct TacDexGraspParams {
         ParamField<P>{"contact_threshold_N", &P::contact_threshold_N, "N",
                       "normal force at which a fingertip is in touch", ValidRange::positive()},
         ParamField<P>{"tactile_lower_bound", &P::tactile_lower_bound, "1", "Eq. 4's bound: 1 on, 0 off",
+                      ValidRange{0.0, true, 1.0, true}},
+        ParamField<P>{"posture_reference", &P::posture_reference, "1",
+                      "Eq. 6 from the measured q (0, as printed) or from the posture at the start (1)",
                       ValidRange{0.0, true, 1.0, true}},
         ParamField<P>{"estimate", &P::estimate, "1", "1: estimate mu and G (Eq. 5); 0: keep the initial values",
                       ValidRange{0.0, true, 1.0, true}},
@@ -155,6 +164,7 @@ class TacDexGrasp final : public HandPolicy {
   std::vector<bool> had_target_;  // per sensor: in touch at the last update
   TacDexGraspStep step_;
   Eigen::VectorXd q_command_;
+  Eigen::VectorXd q_start_;
 };
 
 }  // namespace griplab::policies

@@ -115,6 +115,23 @@ TEST(TacDexGrasp, CommandsAreEquationSixOnTheNormalForceOfTheFingersInTouch) {
   EXPECT_EQ(q_command(2), 0.0) << "finger 1's joint is left alone";
 }
 
+TEST(TacDexGrasp, ThePostureReferenceReplacesTheMeasuredJointPositions) {
+  TacDexGraspParams p = fixed_estimates();
+  p.posture_reference = 1.0;
+  TacDexGrasp from_start(p, kJoints, 2);
+  p.posture_reference = 0.0;
+  TacDexGrasp as_printed(p, kJoints, 2);
+  const Eigen::VectorXd q0 = Eigen::VectorXd::Constant(kJoints, 0.2);
+  from_start.start(q0, q0);
+  as_printed.start(q0, q0);
+  HandObservation moved = pair_observation(1.0, 0.0);
+  moved.q = q0 + Eigen::VectorXd::Constant(kJoints, 0.05);  // the object pushed the fingers
+  const Eigen::VectorXd held = from_start.update(moved);
+  const Eigen::VectorXd followed = as_printed.update(moved);
+  EXPECT_LT((followed - held - Eigen::VectorXd::Constant(kJoints, 0.05)).norm(), kTight)
+      << "the same force correction, about the start posture instead of the measured one";
+}
+
 TEST(TacDexGrasp, StartIsBumplessAndResetIsBitIdentical) {
   TacDexGraspParams p;
   TacDexGrasp policy(p, kJoints, 2);
