@@ -6,6 +6,7 @@
 #include "engine/prepared_mesh.h"
 #include "engine/random.h"
 #include "experiments/hand_card.h"
+#include "experiments/hand_policy_keys.h"
 #include "experiments/hold_checks.h"
 #include "experiments/number_format.h"
 #include "experiments/trial_keys.h"
@@ -135,39 +136,6 @@ ParameterValue parameter_of(const std::string& key, const ConfigValue& v) {
     p.text = v.is_text() ? std::get<std::string>(v.value) : v.to_text();
   }
   return p;
-}
-
-/// The policy of an articulated hand: `policy.name` if given, else the pre-computed squeeze.
-std::string hand_policy_name(const FlatConfig& cfg) {
-  const auto it = cfg.find("policy.name");
-  if (it == cfg.end()) return kPrecomputedSqueeze;
-  return it->second.is_text() ? std::get<std::string>(it->second.value) : it->second.to_text();
-}
-
-/// Whether `name` is a policy some trial may run (grip, hand, or the pre-computed squeeze).
-bool is_known_policy(std::string_view name) {
-  if (name == kPrecomputedSqueeze) return true;
-  for (const auto& list : {policies::list_policies(), policies::list_hand_policies()}) {
-    if (std::any_of(list.begin(), list.end(), [&](const auto& p) { return p.name == name; })) return true;
-  }
-  return false;
-}
-
-/// An articulated hand runs the pre-computed squeeze or a hand policy (hand_trial.h): the
-/// pinch gripper's force-controller and grip keys never apply, nor policy keys under the
-/// squeeze. A key of another named policy ("policy.NAME.param") is left to the comparison.
-void refuse_grip_keys(const FlatConfig& cfg, const std::string& policy) {
-  for (const auto& [key, value] : cfg) {
-    const bool own_policy_key = key.starts_with("policy.") && key != "policy.name" &&
-                                !is_known_policy(key.substr(7, key.find('.', 7) - 7));
-    const bool refused = key.starts_with("force_controller.") || key.starts_with("grip.") ||
-                         (policy == kPrecomputedSqueeze && own_policy_key);
-    if (refused) {
-      throw InputError(value.origin + ": " + key + ": an articulated hand (hand.card = " +
-                       cfg.at("hand.card").to_text() + ") running " + policy +
-                       " takes no such key; grip policies and force controllers apply to the pinch gripper");
-    }
-  }
 }
 
 /// Every bad articulated-hand scene key of `t` (placement and palm pose).
@@ -373,10 +341,11 @@ ResolvedTrial Experiment::resolve_at(std::uint64_t trial, const DrawEnd& end) co
   }
 
   const bool articulated = !r.hand_card_file.empty();
-  if (articulated) refuse_grip_keys(cfg, hand_policy_name(cfg));
+  const std::string hand_policy = articulated ? hand_policy_name(cfg) : std::string();
+  if (articulated) refuse_grip_keys(cfg, hand_policy);
   TrialSettings t;
   const std::set<std::string> used = read_trial_settings(cfg, t);
-  if (articulated) t.policy = hand_policy_name(cfg);
+  if (articulated) t.policy = hand_policy;
   std::vector<std::string> known;
   for (const KeyInfo& k : list_trial_keys()) known.push_back(k.key);
   for (const auto& [key, value] : cfg) {
