@@ -186,8 +186,10 @@ struct HandScene::Impl {
                                                     : std::max(com_z, kMinGraspHeight_m);
     Eigen::Isometry3d T_W_B = Eigen::Isometry3d::Identity();
     T_W_B.linear() = align(axis_B, Eigen::Vector3d::UnitZ(), short_W, Eigen::Vector3d::UnitZ());
-    const Eigen::Vector3d centre_W(placed.T_W_B.translation().x(), placed.T_W_B.translation().y(),
-                                   height);
+    const Eigen::Vector3d over_W = spec.grasp_centre == GraspCentre::bounds
+                                       ? Eigen::Vector3d(0.5 * (placed.lo_W + placed.hi_W))
+                                       : placed.T_W_B.translation();
+    const Eigen::Vector3d centre_W(over_W.x(), over_W.y(), height);
     T_W_B.translation() = centre_W - T_W_B.linear() * centre_B;
     return T_W_B;
   }

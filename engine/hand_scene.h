@@ -13,7 +13,8 @@
 // The pre-grasp (TacDexGrasp Algorithm 1 before the squeeze; issue "multi-finger hand"): the
 // hand starts in its card's pre-grasp posture with the palm placed from the target's world
 // bounds, a top grasp: the grasp centre (the midpoint between the thumb's pad and the mean of
-// the other pads, at the pre-grasp posture) on the target's vertical axis at the grasp height,
+// the other pads, at the pre-grasp posture) on the vertical through the target's centre of mass
+// (or, with grasp_centre = bounds, through the centre of its world bounding box) at the grasp height,
 // the thumb-to-fingers axis along the target's shorter horizontal extent, and the palm's back
 // (z_B) as close to world up as that allows. `grasp_height_m` overrides the height (default:
 // the target's centre of mass, at least `kMinGraspHeight_m` so no fingertip starts in the table).
@@ -48,6 +49,7 @@ struct HandSceneSpec {
   std::shared_ptr<const HandModel> hand;
   double object_yaw_rad = 0.0;
   double grasp_height_m = -1.0;  ///< grasp centre above the table; -1 = centre of mass
+  GraspCentre grasp_centre = GraspCentre::centre_of_mass;
   /// Overrides the automatic pre-grasp: 6 numbers [x, y, z, roll, pitch, yaw], the palm frame
   /// B's origin relative to the target's resting centre of mass (world axes) and its
   /// orientation in the world, R = Rz(yaw) Ry(pitch) Rx(roll); empty = automatic.

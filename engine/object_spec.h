@@ -32,6 +32,13 @@ enum class GraspHeight {
                    ///< "antipodal across the point where the object had maximum radius")
 };
 
+/// Where an articulated hand's automatic top grasp centres the hand horizontally
+/// (hand_scene.h).
+enum class GraspCentre {
+  centre_of_mass,  ///< over the object's centre of mass (what a card gives)
+  bounds,          ///< over the centre of its bounding box (what a camera could see)
+};
+
 /// Damage criterion of a fragile object (LGC: "visible, permanent deformation").
 enum class DamageKind {
   none,          ///< never damaged

@@ -176,7 +176,10 @@ Experiment::Experiment(ExperimentFile file) : file_(std::move(file)) {
     with_others = with_others || !r.other_objects.empty();
   }
   for (const RandomDraw& d : file_.random) with_hand = with_hand || d.key == "hand.card";
-  if (with_hand) measure_keys_ = kHoldCheckKeys;
+  if (with_hand) {
+    measure_keys_ = kHoldCheckKeys;
+    measure_keys_.push_back(kGraspRotationKey);
+  }
   if (with_others) measure_keys_.push_back(kOthersMovedKey);
   check_draw_supports();
 }
@@ -241,9 +244,19 @@ void Experiment::resolve_hand_scene(const FlatConfig& cfg, const TrialSettings& 
     throw InputError(cfg.at("scene.palm_pose").origin + ": scene.palm_pose: the pinch gripper's pose "
                      "comes from scene.grasp_height_m; the palm pose is for articulated hands");
   }
+  if (t.grasp_centre != engine::GraspCentre::centre_of_mass && pinch) {
+    throw InputError(cfg.at("scene.grasp_centre").origin + ": scene.grasp_centre: the pinch gripper "
+                     "grasps over the centre of mass; the choice is for articulated hands");
+  }
+  if (t.protocol.push.active() && pinch) {
+    const auto push = cfg.find("protocol.push_N");
+    throw InputError((push != cfg.end() ? push->second.origin + ": " : std::string()) +
+                     "protocol.push_N: the push is implemented for articulated hands (hand.card = leap_hand)");
+  }
   r.placement_margin_m = t.placement_margin_m;
   r.keep_out_radius_m = t.keep_out_radius_m;
   r.palm_pose = t.palm_pose;
+  r.grasp_centre = t.grasp_centre;
 }
 
 std::vector<engine::ObjectSpec> Experiment::resolve_other_objects(const ConfigValue& value) const {
@@ -438,6 +451,7 @@ HandTrialInputs hand_trial_inputs(const ResolvedTrial& r) {
   h.scene.placement_margin_m = r.placement_margin_m;
   h.scene.keep_out_radius_m = r.keep_out_radius_m;
   h.scene.palm_pose = r.palm_pose;
+  h.scene.grasp_centre = r.grasp_centre;
   h.scene.placement_seed = engine::splitmix64(r.inputs.seed ^ kPlacementStream);
   h.protocol = r.inputs.protocol;
   h.sensors = r.inputs.sensors;

@@ -47,6 +47,7 @@ struct ResolvedTrial {
   double placement_margin_m = 0.01;
   double keep_out_radius_m = 0.12;
   std::vector<double> palm_pose;
+  engine::GraspCentre grasp_centre = engine::GraspCentre::centre_of_mass;
   std::uint64_t group = 0;
 };
 

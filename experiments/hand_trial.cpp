@@ -13,6 +13,7 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <numbers>
 
 namespace griplab::experiments {
 namespace {
@@ -53,6 +54,7 @@ class HandLift final {
   void build_finger_directions();
   void enter(Phase next) {
     if (phase_ == Phase::settle && next != Phase::settle) record_others();
+    if (phase_ == Phase::lift && next != Phase::lift) lift_end_s_ = scene_.time_s();
     if (policy_ && next == Phase::lift) {
       q_command_ = closed_posture();
       policy_->start(scene_.hand().joints().q, q_command_);
@@ -109,6 +111,7 @@ class HandLift final {
 
   Phase phase_ = Phase::settle;
   double phase_start_s_ = 0.0;
+  double lift_end_s_ = -1.0;  ///< when the lift ended; < 0 before
   std::vector<double> s_;        ///< squeeze step per finger
   std::vector<double> s_touch_;  ///< step at first contact
   std::vector<bool> touching_;
@@ -163,6 +166,7 @@ bool HandLift::before_step(long k) {
   }
   if (policy_commands() && k % policy_every_ == 0) run_policy();
   command(scene_.time_s() - phase_start_s_);
+  if (lift_end_s_ >= 0.0) scene_.apply_object_force(pr_.push.force_W(scene_.time_s() - lift_end_s_));
   return true;
 }
 
@@ -232,8 +236,8 @@ bool HandLift::after_step(long k) {
     m_.invalid_reason = why;
     return false;
   }
-  const Eigen::Vector3d p_B = scene_.hand_pose_W().inverse() * scene_.object_state().T_W_B.translation();
-  slip_.update(is_lifted(phase_), phase_ == Phase::hold, p_B);
+  const Eigen::Isometry3d T_H_O = scene_.hand_pose_W().inverse() * scene_.object_state().T_W_B;
+  slip_.update(is_lifted(phase_), phase_ == Phase::hold, T_H_O.translation(), Eigen::Quaterniond(T_H_O.linear()));
   if (phase_ == Phase::hold && scene_.time_s() - phase_start_s_ >= pr_.hold_s - kHoldCheckWindow_s) {
     const engine::ObjectSpec& o = in_.scene.object;
     hold_checks_.add(scene_, o.mass_kg, o.mu, in_.scene.world.gravity_z_m_s2);
@@ -263,6 +267,7 @@ void HandLift::emit_trace() {
   s.object_p_W = scene_.object_state().T_W_B.translation();
   s.hand_p_W = scene_.hand_pose_W().translation();
   s.slip_mm = 1e3 * slip_.since_lift_m();
+  if (policy_commands()) s.estimate = policy_->estimate();
   trace_(s);
 }
 
@@ -281,6 +286,7 @@ void HandLift::finish() {
   m_.slipped = m_.invalid_reason.empty() &&
                (lost || slip_.since_hold_m() > in_.scene.object.slip_tolerance_m);
   m_.measures = hold_checks_.measures();
+  m_.measures.push_back(slip_.rotation_since_lift_rad() * 180.0 / std::numbers::pi);
   if (scene_.other_object_count() > 0) m_.measures.push_back(others_moved_mm());
   m_.damaged = in_.scene.object.damage == engine::DamageKind::normal_force &&
                m_.peak_contact_N > in_.scene.object.damage_threshold_N;

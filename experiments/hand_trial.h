@@ -9,7 +9,11 @@
 //            (TacDexGrasp Algorithm 1, lines 2-6); at most close_timeout_s
 //   squeeze  every touching finger's s grows by squeeze_extra, on a cosine profile  (squeeze_s)
 //   lift     the palm rises lift_height_m on a cosine profile                       (lift_s)
+//   transport the arm follows protocol.arm_waypoints from the lifted pose (arm_trajectory.h)
 //   hold     the palm stays still                                                  (hold_s)
+//
+// protocol.push_* (object_push.h) pushes the object's centre of mass for push_duration_s,
+// push_start_s after the lift ends (in the transport or the hold).
 //
 // Joint targets are q = q_pregrasp + sum over fingers of s_f * delta_q_grasp restricted to the
 // finger's joints. The close ends when every finger touches, or at the timeout with the thumb
@@ -33,6 +37,7 @@
 #include "experiments/pinch_trial.h"
 #include "experiments/sensor_sampler.h"
 #include "experiments/trial_protocol.h"
+#include "policies/hand_policy.h"
 #include "policies/param_fields.h"
 
 #include <cstdint>
@@ -62,6 +67,7 @@ struct HandTraceSample {
   std::vector<engine::PadTotals> tactile;  ///< per finger, as measured (sensor frame T)
   std::vector<double> ideal_normal_N;      ///< per finger
   std::vector<double> target_normal_N;     ///< per finger, a hand policy's target; NaN without
+  policies::GraspEstimate estimate;        ///< the hand policy's mu and load; NaN without
   Eigen::VectorXd q;                       ///< joint positions, the hand's joint order [rad]
   Eigen::VectorXd servo_effort;            ///< servo torques of the last step [N m]
   Eigen::Vector3d object_p_W = Eigen::Vector3d::Zero();

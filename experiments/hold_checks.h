@@ -20,6 +20,9 @@ namespace griplab::experiments {
 
 inline const std::vector<std::string> kHoldCheckKeys = {"hold_force_balance", "hold_cone_ratio"};
 inline constexpr double kHoldCheckWindow_s = 0.5;
+/// The measure after the hold checks: the object's largest rotation in the palm frame since the
+/// lift started [deg] (slip_tracker.h).
+inline constexpr const char* kGraspRotationKey = "grasp_rotation_deg";
 /// With other objects on the table: the largest displacement of any of them between the end
 /// of the settle and the end of the trial [mm] (the measure after the hold checks).
 inline constexpr const char* kOthersMovedKey = "others_moved_mm";

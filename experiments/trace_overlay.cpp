@@ -94,6 +94,46 @@ std::string overlay_plot(const std::string& title, const std::vector<std::string
   return s;
 }
 
+/// Articulated hands (TacDexGrasp's Fig. 3): one panel per trial, stacked on one time axis,
+/// each fingertip's measured normal force (solid) and its policy target (dashed) in the
+/// finger's colour; a finger that never touches draws flat at zero, a target without a policy
+/// draws nothing (NaN).
+std::string hand_overlay_plot(const std::string& title, const std::vector<std::string>& files,
+                              const std::vector<std::string>& legends, const engine::HandModel& hand) {
+  const std::vector<std::string> columns = hand_trace_columns(hand);
+  const auto column = [&](const std::string& name) {
+    return std::to_string(std::find(columns.begin(), columns.end(), name) - columns.begin() + 1);
+  };
+  std::string s = "set multiplot title " + gnuplot_string(title) + "\n";
+  s += "set lmargin at screen 0.08\nset rmargin at screen 0.78\n";
+  s += "set key outside right top vertical Left reverse spacing 1.2\n";
+  s += "set grid\nset xrange [0:*]\nset autoscale xfixmax\nset ylabel \"normal force [N]\"\n";
+  const double top = 0.92, bottom = 0.08;
+  const double height = (top - bottom) / static_cast<double>(files.size());
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    const double hi = top - height * static_cast<double>(i);
+    s += "set tmargin at screen " + format_number(hi - 0.03) + "\nset bmargin at screen " +
+         format_number(hi - height + 0.01) + "\n";
+    s += "set label 1 " + gnuplot_string(legends[i]) + " at graph 0.01, graph 0.92 left front\n";
+    const bool last = i + 1 == files.size();
+    s += last ? "set format x \"%g\"\nset xlabel \"time [s]\"\n" : "set format x \"\"\nunset xlabel\n";
+    s += "plot";
+    std::size_t colour = 0;
+    for (const engine::FingerSpec& f : hand.card.fingers) {
+      const std::string lc = " linecolor rgb \"" + std::string(kTrialColours[colour++ % kTrialColours.size()]) + "\"";
+      const std::string file = gnuplot_string(files[i]);
+      const bool keyed = i == 0;
+      s += std::string(colour == 1 ? " " : ", \\\n     ") + file + " using 1:" + column(f.name + "_normal_N") +
+           " with lines linewidth 1.2" + lc + (keyed ? " title " + gnuplot_string(f.name + " measured") : " notitle") +
+           ", \\\n     " + file + " using 1:" + column(f.name + "_target_normal_N") + " with lines dashtype 2 linewidth 2" +
+           lc + (keyed ? " title " + gnuplot_string(f.name + " QP target") : " notitle");
+    }
+    s += "\n";
+  }
+  s += "unset label 1\nunset multiplot\n";
+  return s;
+}
+
 }  // namespace
 
 std::string trace_legend(const TrialRow& row, const std::vector<std::string>& swept_keys) {
@@ -123,6 +163,13 @@ TraceOverlayResult write_trace_overlay(const Experiment& experiment,
       throw InputError("--trial " + std::to_string(trials[i]) + " is given twice");
     }
   }
+  const auto hand = trials.empty() ? nullptr : experiment.resolve(trials.front()).hand_model;
+  for (const std::uint64_t t : trials) {
+    if (experiment.resolve(t).hand_model != hand) {
+      throw InputError("the traced trials " + index_list_text(trials) +
+                       " use different hands; overlay trials of one hand");
+    }
+  }
   TraceOverlayResult r;
   r.rows.resize(trials.size());
   for (const std::uint64_t t : trials) {
@@ -144,9 +191,10 @@ TraceOverlayResult write_trace_overlay(const Experiment& experiment,
   }
   const std::string title = experiment.name() + ": force traces of trials " + index_list_text(trials);
   r.script = plots / "traces.gp";
+  const std::string plot = hand ? hand_overlay_plot(title, files, legends, *hand) : overlay_plot(title, files, legends);
+  const int height = hand ? std::max(750, 260 * static_cast<int>(trials.size())) : 750;
   write_file_atomically(r.script, "# griplab " + title + "\nset datafile separator ','\n" +
-                                      render_lines("traces", overlay_plot(title, files, legends),
-                                                   1200, 750));
+                                      render_lines("traces", plot, 1200, height));
   if (!can_run_gnuplot(options.gnuplot)) {
     r.note = "gnuplot not found: wrote " + r.script.string() + " only";
     return r;

@@ -11,6 +11,9 @@
 //                          grip, the mean of the two pads' measured normal forces [N] (solid).
 //                          One colour per trial; the legend names each trial by its group
 //                          (trace_legend) and outcome.
+//                          Articulated hands instead: one panel per trial, each fingertip's
+//                          measured normal force (solid) and the hand policy's target for it
+//                          (dashed), one colour per finger (TacDexGrasp's Fig. 3).
 //
 // The trials are simulated again (TrialSource::run is a pure function of the trial index), so
 // their rows are those of trials.csv; nothing else in OUT is written.

@@ -69,7 +69,7 @@ std::vector<std::string> hand_trace_columns(const engine::HandModel& hand) {
   for (const engine::JointDescription& j : hand.robot.joints) {
     if (j.moves()) c.push_back("tau" + j.name + "_Nm");
   }
-  for (const char* x : {"object_x_m", "object_y_m", "object_z_m", "hand_z_m", "slip_mm"}) {
+  for (const char* x : {"policy_mu", "policy_load_z_N", "object_x_m", "object_y_m", "object_z_m", "hand_z_m", "slip_mm"}) {
     c.emplace_back(x);
   }
   return c;
@@ -97,6 +97,8 @@ TrialRow write_hand_trace_csv(const Experiment& experiment, std::uint64_t trial,
     }
     for (Eigen::Index j = 0; j < s.q.size(); ++j) line.field(s.q[j]);
     for (Eigen::Index j = 0; j < s.servo_effort.size(); ++j) line.field(s.servo_effort[j]);
+    line.field(s.estimate.mu);
+    line.field(s.estimate.load_W.z());
     for (int i = 0; i < 3; ++i) line.field(s.object_p_W[i]);
     line.field(s.hand_p_W.z());
     line.field(s.slip_mm);
@@ -147,15 +149,23 @@ TrialRow write_trace_csv(const Experiment& experiment, std::uint64_t trial,
 
 namespace {
 
-/// Each fingertip's measured normal force against time.
-std::string hand_trace_plot(const engine::HandModel& hand) {
+/// Each fingertip's measured normal force against time and, under a hand policy, its target
+/// (dashed, the same colour).
+std::string hand_trace_plot(const engine::HandModel& hand, bool with_targets) {
   const std::vector<std::string> columns = hand_trace_columns(hand);
+  const auto column = [&](const std::string& name) {
+    return std::to_string(std::find(columns.begin(), columns.end(), name) - columns.begin() + 1);
+  };
   std::string plot = "plot ";
+  int colour = 1;
   for (const engine::FingerSpec& f : hand.card.fingers) {
-    const auto it = std::find(columns.begin(), columns.end(), f.name + "_normal_N");
+    const std::string lc = " lc " + std::to_string(colour++);
     plot += std::string(plot.size() > 5 ? ", \\\n     " : "") + "'trace.csv' using 1:" +
-            std::to_string(it - columns.begin() + 1) + " with lines lw 2 title '" + f.name +
-            " normal (measured)'";
+            column(f.name + "_normal_N") + " with lines lw 2" + lc + " title '" + f.name + " normal (measured)'";
+    if (with_targets) {
+      plot += ", \\\n     '' using 1:" + column(f.name + "_target_normal_N") + " with lines dt 2" + lc +
+              " title '" + f.name + " target'";
+    }
   }
   return plot + "\n";
 }
@@ -174,7 +184,7 @@ TraceResult write_trace(const Experiment& experiment, std::uint64_t trial,
   const std::string title = experiment.name() + " trial " + std::to_string(trial) + ": " +
                             std::string(engine::to_string(r.row.outcome));
   const auto hand = experiment.resolve(trial).hand_model;
-  const std::string plot = hand ? hand_trace_plot(*hand) :
+  const std::string plot = hand ? hand_trace_plot(*hand, experiment.resolve(trial).policy_name != kPrecomputedSqueeze) :
       "plot 'trace.csv' " + using_column("load_N") +
       " with lines lw 2 title 'wrist load F_L', \\\n     '' " + using_column("desired_grip_N") +
       " with lines lw 2 title 'desired grip F_GP', \\\n     '' " + using_column("pad0_normal_N") +

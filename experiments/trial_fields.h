@@ -56,6 +56,7 @@ struct TrialSettings {
   double placement_margin_m = 0.01;
   double keep_out_radius_m = 0.12;
   std::vector<double> palm_pose;  ///< articulated hands: the pre-grasp's palm pose override
+  engine::GraspCentre grasp_centre = engine::GraspCentre::centre_of_mass;
   std::string policy = "open_loop";
   std::string force_controller = "ideal";
 };
@@ -133,6 +134,9 @@ void visit_trial_fields(V& v, TrialSettings& t) {
   v("scene.object_yaw_rad", t.scene.object_yaw_rad, {"rad", "finite", "initial rotation of the object about world z"});
   v("scene.grasp_height_m", t.scene.grasp_height_m, {"m", "-1 or > 0", "height of the grasp axis above the table; -1 = from object.grasp_at"});
   v("scene.palm_pose", t.palm_pose, {"m, rad", "6 numbers, or [] for the automatic pre-grasp", "articulated hands: palm frame [x, y, z] from the target's centre of mass (world axes) and [roll, pitch, yaw] in the world"});
+  v.choice("scene.grasp_centre", t.grasp_centre, {"", "", "articulated hands: the automatic grasp over the centre of mass or the bounding box's centre"},
+           {std::pair{"centre_of_mass", engine::GraspCentre::centre_of_mass},
+            std::pair{"bounds", engine::GraspCentre::bounds}});
   v("scene.other_objects", t.other_objects, {"", "object card names, comma-separated", "articulated hands: other objects placed on the table around the target; \"\" = none"});
   v("scene.placement_margin_m", t.placement_margin_m, {"m", ">= 0", "least surface distance (FCL) between the placed objects"});
   v("scene.keep_out_radius_m", t.keep_out_radius_m, {"m", ">= 0", "no other object within this horizontal distance of the target's axis (room for the hand)"});
@@ -149,6 +153,11 @@ void visit_trial_fields(V& v, TrialSettings& t) {
   v("protocol.arm_waypoints", p.arm_waypoints, {"s, m, rad", "7 numbers per waypoint, t_s increasing", "transport after the lift: [t_s, x, y, z, roll, pitch, yaw] per waypoint, from the lifted pose (world axes)"});
   v("protocol.squeeze_rate_per_s", p.squeeze_rate_per_s, {"1/s", "(0, 100]", "articulated hands: rate of each finger's squeeze step along delta_q_grasp until contact"});
   v("protocol.squeeze_extra", p.squeeze_extra, {"1", "[0, 2]", "articulated hands: pre-computed squeeze depth past first contact, in delta_q_grasp steps"});
+  v("protocol.push_N", p.push.force_N, {"N", "[0, 1000]", "articulated hands: size of a push on the object after the lift; 0 = none"});
+  v("protocol.push_start_s", p.push.start_s, {"s", ">= 0", "start of the push, from the end of the lift"});
+  v("protocol.push_duration_s", p.push.duration_s, {"s", "> 0", "duration of the push (it must end within transport + hold)"});
+  v("protocol.push_azimuth_rad", p.push.azimuth_rad, {"rad", "within +-4 pi", "push direction about world z, from +x"});
+  v("protocol.push_elevation_rad", p.push.elevation_rad, {"rad", "within +-pi/2", "push direction up from the horizontal"});
   v("protocol.pour_mass_kg", p.pour_mass_kg, {"kg", ">= 0", "mass poured into the object during the hold; 0 = none"});
   v("protocol.pour_start_s", p.pour_start_s, {"s", ">= 0", "start of the pour, from the start of the hold"});
   v("protocol.pour_s", p.pour_s, {"s", "> 0", "duration of the pour"});

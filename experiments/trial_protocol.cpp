@@ -34,6 +34,7 @@ std::vector<std::string> TrialProtocol::validate(double time_step_s) const {
   c.require(max_steps >= 1.0 && max_steps <= 1e12, "max_steps", max_steps, "must be in [1, 1e12]");
   std::vector<std::string> problems = std::move(c).problems();
   for (std::string& p : validate_arm_waypoints(arm_waypoints)) problems.push_back(std::move(p));
+  for (std::string& p : push.validate(transport_s() + hold_s)) problems.push_back(std::move(p));
   const double longest = longest_trial_s();
   if (std::isfinite(longest) && longest > max_sim_s) {
     problems.push_back("protocol: settle_s + close_timeout_s + squeeze_s + lift_s + transport + hold_s = " +

@@ -17,6 +17,7 @@
 // grip that is 2 % above the Coulomb minimum also holds during the lift.
 
 #include "experiments/arm_trajectory.h"
+#include "experiments/object_push.h"
 
 #include <Eigen/Geometry>
 
@@ -53,6 +54,8 @@ struct TrialProtocol {
   double squeeze_extra = 0.05;
   /// The transport after the lift: 7 numbers per waypoint (arm_trajectory.h); empty = none.
   std::vector<double> arm_waypoints;
+  /// Articulated hands: a push on the object after the lift (object_push.h); none by default.
+  ObjectPush push;
   double trace_rate_Hz = 200.0;       ///< sample rate of `griplab trace` time series
   /// Bound on one trial's simulated time, settle + close_timeout + squeeze + lift + hold [s]:
   /// a longer protocol is refused, so that no file can make a trial run for days.

@@ -11,6 +11,8 @@
 
 #include <Eigen/Core>
 
+#include <limits>
+
 #include <string_view>
 #include <vector>
 
@@ -25,6 +27,13 @@ struct HandObservation {
   Eigen::Vector3d hand_acceleration_W = Eigen::Vector3d::Zero();
 };
 
+/// What a policy believes about the grasp, for traces; NaN where it keeps no such estimate.
+struct GraspEstimate {
+  double mu = std::numeric_limits<double>::quiet_NaN();  ///< friction coefficient [1]
+  /// The load the fingers must carry, world axes [N] (TacDexGrasp's G).
+  Eigen::Vector3d load_W = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
+};
+
 class HandPolicy {
  public:
   virtual ~HandPolicy() = default;
@@ -37,6 +46,8 @@ class HandPolicy {
   /// Per tactile sensor, the force the last update asked that finger to exert on the object,
   /// world axes [N]; zero for fingers it did not command.
   [[nodiscard]] virtual const std::vector<Eigen::Vector3d>& target_forces_W() const = 0;
+  /// The estimates behind the last update's targets; NaN before the first update.
+  [[nodiscard]] virtual GraspEstimate estimate() const { return {}; }
   /// Returns the policy to its state before `start`, bit for bit.
   virtual void reset() = 0;
   [[nodiscard]] virtual std::string_view name() const = 0;

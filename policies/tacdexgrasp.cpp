@@ -93,6 +93,7 @@ TacDexGrasp::TacDexGrasp(const Params& params, int joints, int sensors)
   errors_.assign(n, FingerForceError{Eigen::Matrix<double, 3, Eigen::Dynamic>::Zero(3, joints), {}});
   had_target_.assign(n, false);
   step_.target_W.assign(n, Eigen::Vector3d::Zero());
+  step_.normal_min_N.assign(n, 0.0);
   q_command_ = Eigen::VectorXd::Zero(joints);
 }
 
@@ -104,6 +105,7 @@ void TacDexGrasp::reset() {
   const size_t n = step_.target_W.size();
   step_ = TacDexGraspStep{};
   step_.target_W.assign(n, Eigen::Vector3d::Zero());
+  step_.normal_min_N.assign(n, 0.0);
   q_command_.setZero();
   q_start_.resize(0);
 }
@@ -115,6 +117,11 @@ void TacDexGrasp::start(const Eigen::VectorXd& q, const Eigen::VectorXd& q_comma
   }
   q_command_ = q_command;
   q_start_ = q;
+}
+
+GraspEstimate TacDexGrasp::estimate() const {
+  if (!step_.updated) return {};
+  return GraspEstimate{step_.mu, step_.G_W};
 }
 
 void TacDexGrasp::check_observation(const HandObservation& o) const {
@@ -161,15 +168,18 @@ void TacDexGrasp::solve_targets() {
   const ContactForceQpSolution& solution = qp_.solve(qp_contacts_, G_W, mu);
   std::fill(had_target_.begin(), had_target_.end(), false);
   for (Eigen::Vector3d& f : step_.target_W) f.setZero();
+  std::fill(step_.normal_min_N.begin(), step_.normal_min_N.end(), 0.0);
   for (size_t k = 0; k < touching_.size(); ++k) {
     const auto s = static_cast<size_t>(touching_[k]);
     step_.target_W[s] = solution.force[k].f_W;
+    step_.normal_min_N[s] = qp_contacts_[k].normal_min_N;
     had_target_[s] = true;
   }
   step_.fingers_in_touch = static_cast<int>(touching_.size());
   step_.mu = mu;
   step_.G_W = G_W;
   step_.qp_status = solution.status;
+  step_.updated = true;
 }
 
 const Eigen::VectorXd& TacDexGrasp::update(const HandObservation& o) {

@@ -118,11 +118,16 @@ struct TacDexGraspParams {
 
 /// What the last update decided, for traces and tests.
 struct TacDexGraspStep {
+  bool updated = false;  ///< an update has run since start()
   int fingers_in_touch = 0;
   double mu = 0.0;
   Eigen::Vector3d G_W = Eigen::Vector3d::Zero();
   QpStatus qp_status = QpStatus::solved;
   std::vector<Eigen::Vector3d> target_W;  ///< per sensor, on the object; zero out of touch [N]
+  /// Per sensor, Eq. 4's floor on the normal target, |f_t| / mu^t; zero out of touch or with
+  /// the bound off [N]. With mu^t estimated from the same readings (Eq. 5: the largest ratio,
+  /// windowed) it never exceeds the finger's measured normal force, |f_t| / mu^t <= f_n.
+  std::vector<double> normal_min_N;
 };
 
 class TacDexGrasp final : public HandPolicy {
@@ -139,6 +144,7 @@ class TacDexGrasp final : public HandPolicy {
   const Eigen::VectorXd& update(const HandObservation& observation) override;
   [[nodiscard]] double period_s() const override { return params_.period_s; }
   [[nodiscard]] const std::vector<Eigen::Vector3d>& target_forces_W() const override { return step_.target_W; }
+  [[nodiscard]] GraspEstimate estimate() const override;
   void reset() override;
   [[nodiscard]] std::string_view name() const override { return kName; }
 

@@ -58,7 +58,9 @@ double nudge(double bound, double direction) {
 /// Keys whose bounds meet another key's check (the step count, the lift protocol), so a value
 /// on the documented bound alone is refused for a different reason.
 bool bounds_meet_other_checks(const std::string& key) {
-  return key == "protocol.max_steps" || key == "protocol.max_sim_s" || key == "world.time_step_s";
+  // protocol.push_N: any push is refused on the default experiment's pinch gripper.
+  return key == "protocol.max_steps" || key == "protocol.max_sim_s" || key == "world.time_step_s" ||
+         key == "protocol.push_N";
 }
 
 class KeyDocs : public ::testing::Test {

@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <random>
 #include <stdexcept>
 
 namespace griplab::policies {
@@ -91,6 +92,38 @@ TEST(TacDexGrasp, TheMeasuredShearSetsALowerBoundOnTheNormalTarget) {
   // The object pulls each sensor down by 1.2 N (its weight, sliding): Eq. 4 asks for 1.2 / 0.8.
   policy.update(pair_observation(1.0, -1.2));
   for (const Eigen::Vector3d& f : policy.last_step().target_W) EXPECT_GE(std::abs(f.x()), 1.2 / 0.8 - kTight);
+}
+
+// Eq. 4 with Eq. 5's estimate: mu^t is the largest ratio |f_t| / f_n of the same readings
+// (or more, from the window), so the floor |f_t,i| / mu^t is at most f_n,i at every finger and
+// equals it at the finger with the largest ratio. The bound can hold a normal force up; it can
+// never ask for more than the finger already presses.
+TEST(TacDexGrasp, WithEstimatedMuEquationFourNeverAsksMoreThanTheMeasuredNormal) {
+  TacDexGraspParams p;
+  p.mu_window = 1.0;
+  TacDexGrasp policy(p, kJoints, 2);
+  HandObservation o = pair_observation(1.0, 0.0);
+  o.sensors.tactile[0].shear_T.x() = -0.6;
+  o.sensors.tactile[1].shear_T.x() = -0.3;
+  policy.update(o);
+  EXPECT_NEAR(policy.last_step().mu, 0.6, kTight);
+  EXPECT_NEAR(policy.last_step().normal_min_N[0], 1.0, kTight) << "the largest ratio: its own normal";
+  EXPECT_NEAR(policy.last_step().normal_min_N[1], 0.5, kTight) << "0.3 / 0.6 of its normal";
+
+  p.mu_window = 100.0;
+  TacDexGrasp windowed(p, kJoints, 2);
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> normal_N(0.1, 3.0), ratio(0.0, 1.4);
+  for (int k = 0; k < 1000; ++k) {
+    for (TactileObservation& t : o.sensors.tactile) {
+      t.normal_N = normal_N(rng);
+      t.shear_T.x() = -ratio(rng) * t.normal_N;
+    }
+    windowed.update(o);
+    for (std::size_t s = 0; s < 2; ++s) {
+      ASSERT_LE(windowed.last_step().normal_min_N[s], o.sensors.tactile[s].normal_N * (1.0 + kTight)) << k;
+    }
+  }
 }
 
 TEST(TacDexGrasp, CommandsAreEquationSixOnTheNormalForceOfTheFingersInTouch) {

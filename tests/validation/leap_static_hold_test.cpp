@@ -17,12 +17,15 @@ namespace {
 
 constexpr double kForceSumTolerance = 0.02;
 constexpr double kConeSlack = 1e-6;
+constexpr double kStillRotation_deg = 1.0;  // a held cube turns 0.19-0.37 deg as the load comes on
 constexpr double kSameRatioTolerance = 0.05;  // relative spread of mu x cone ratio per mass
 
 TEST(LeapStaticHold, FingertipForcesCarryTheWeightInsideTheirCones) {
   const auto file = std::filesystem::path(GRIPLAB_SOURCE_DIR) / "experiments/leap_static_hold.toml";
   const Experiment e(load_experiment(file, {}));
-  ASSERT_EQ(e.measure_keys(), kHoldCheckKeys);
+  std::vector<std::string> keys = kHoldCheckKeys;
+  keys.push_back(kGraspRotationKey);
+  ASSERT_EQ(e.measure_keys(), keys);
   std::map<double, std::vector<double>> friction_ratio;  // mass -> mu x cone ratio
   for (std::uint64_t trial = 0; trial < e.trial_count(); ++trial) {
     const TrialRow row = e.run(trial);
@@ -30,13 +33,14 @@ TEST(LeapStaticHold, FingertipForcesCarryTheWeightInsideTheirCones) {
     const double mass = r.inputs.scene.object.mass_kg;
     const double mu = r.inputs.scene.object.mu;
     ASSERT_EQ(row.outcome, engine::Outcome::held) << "trial " << trial;
-    ASSERT_EQ(row.metrics.measures.size(), 2u);
+    ASSERT_EQ(row.metrics.measures.size(), 3u);
     const double balance = row.metrics.measures[0];
     const double cone = row.metrics.measures[1];
     std::printf("[static hold] m = %.3f kg, mu = %.1f: force balance %.2e, cone ratio %.3f\n", mass, mu,
                 balance, cone);
     EXPECT_LT(balance, kForceSumTolerance) << "trial " << trial;
     EXPECT_LE(cone, 1.0 + kConeSlack) << "trial " << trial;
+    EXPECT_LT(row.metrics.measures[2], kStillRotation_deg) << "trial " << trial << ": turned in the grasp";
     friction_ratio[mass].push_back(mu * cone);
   }
   for (const auto& [mass, ratios] : friction_ratio) {
