@@ -81,16 +81,19 @@ BulletObjectShape build_object_shape(const ObjectSpec& spec, double margin_m) {
   BulletObjectShape out;
   Eigen::Matrix3d I_centroid_O = Eigen::Matrix3d::Identity();  // about the centroid, O axes
   Eigen::Vector3d centroid_O = Eigen::Vector3d::Zero();
+  Eigen::Vector3d half_extent_O = Eigen::Vector3d::Zero();
   std::unique_ptr<btCollisionShape> primitive;
   switch (spec.shape) {
     case ShapeKind::box: {
       primitive = std::make_unique<btBoxShape>(to_bt(spec.size_m * 0.5));
+      half_extent_O = spec.size_m * 0.5;
       out.volume_m3 = spec.size_m.prod();
       break;
     }
     case ShapeKind::sphere: {
       const double r = spec.size_m[0];
       primitive = std::make_unique<btSphereShape>(r);
+      half_extent_O = Eigen::Vector3d::Constant(r);
       out.volume_m3 = 4.0 / 3.0 * std::numbers::pi * r * r * r;
       break;
     }
@@ -98,6 +101,7 @@ BulletObjectShape build_object_shape(const ObjectSpec& spec, double margin_m) {
       const double r = spec.size_m[0];
       const double h = spec.size_m[2];
       primitive = std::make_unique<btCylinderShapeZ>(btVector3(r, r, 0.5 * h));
+      half_extent_O = Eigen::Vector3d(r, r, 0.5 * h);
       out.volume_m3 = std::numbers::pi * r * r * h;
       break;
     }
@@ -114,6 +118,7 @@ BulletObjectShape build_object_shape(const ObjectSpec& spec, double margin_m) {
     const MassProperties& unit = prepared->unit_mass;
     out.volume_m3 = unit.volume_m3;
     centroid_O = unit.com_m;
+    half_extent_O = prepared->half_extent_O;
     I_centroid_O = spec.mass_kg * unit.inertia_com_kgm2;
     out.surface_points_O = prepared->mesh.vertices_m;
     out.triangles = prepared->mesh.triangles.size();
@@ -130,8 +135,9 @@ BulletObjectShape build_object_shape(const ObjectSpec& spec, double margin_m) {
   }
 
   // Principal body frame: centre of mass = centroid + card offset; inertia about it.
-  const Eigen::Vector3d com_O = centroid_O + spec.com_offset_m;
-  const Eigen::Matrix3d I_com_O = shifted_inertia(I_centroid_O, spec.mass_kg, spec.com_offset_m);
+  const Eigen::Vector3d offset_O = spec.com_offset_O(half_extent_O);
+  const Eigen::Vector3d com_O = centroid_O + offset_O;
+  const Eigen::Matrix3d I_com_O = shifted_inertia(I_centroid_O, spec.mass_kg, offset_O);
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(I_com_O);
   Eigen::Matrix3d R_O_B = eig.eigenvectors();
   if (R_O_B.determinant() < 0.0) R_O_B.col(2) *= -1.0;

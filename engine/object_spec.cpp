@@ -39,6 +39,8 @@ std::vector<std::string> ObjectSpec::validate() const {
   for (int i = 0; i < 3; ++i) {
     c.require(std::isfinite(com_offset_m[i]), "com_offset_m[" + std::to_string(i) + "]",
               com_offset_m[i], "must be finite");
+    c.require(std::abs(com_offset_fraction[i]) <= 0.5, std::string("com_offset_") + "xyz"[i] + "_fraction",
+              com_offset_fraction[i], "must be in [-0.5, 0.5]");
   }
   return std::move(c).problems();
 }

@@ -61,6 +61,17 @@ struct ObjectSpec {
   double mass_kg = 0.1;
   /// Centre of mass relative to the geometric (uniform-density) centroid, in the shape frame.
   Eigen::Vector3d com_offset_m = Eigen::Vector3d::Zero();
+  /// A further centre-of-mass offset per shape axis, as a fraction of the shape's half-extent
+  /// along that axis (half of its bounding box in O: box size / 2; sphere r, r, r; cylinder
+  /// r, r, h / 2; mesh: its vertices' bounds), each in [-0.5, 0.5]: three scalars that
+  /// [random] can draw relative to the object's size.
+  Eigen::Vector3d com_offset_fraction = Eigen::Vector3d::Zero();
+
+  /// The whole offset of the centre of mass from the centroid, O axes [m], for a shape of
+  /// half-extent `half_extent_O`.
+  [[nodiscard]] Eigen::Vector3d com_offset_O(const Eigen::Vector3d& half_extent_O) const {
+    return com_offset_m + com_offset_fraction.cwiseProduct(half_extent_O);
+  }
   double mu = 0.5;                     ///< finger-object (static) friction coefficient, exact
   double mu_table = 0.5;               ///< object-table friction coefficient, exact
   /// Kinetic finger-object coefficient, used while a contact slides; negative = `mu`. Its

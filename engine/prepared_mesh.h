@@ -20,6 +20,8 @@ struct PreparedMesh {
   TriangleMesh mesh;            ///< in metres, the file's frame O
   MassProperties unit_mass;     ///< at 1 kg; inertia scales with the mass (uniform density)
   std::vector<std::vector<Eigen::Vector3d>> hulls;  ///< collision pieces' points, frame O
+  /// Half of the mesh vertices' bounding box, frame O [m] (ObjectSpec::com_offset_fraction).
+  Eigen::Vector3d half_extent_O = Eigen::Vector3d::Zero();
   /// Outward normal of the face the object rests on (resting_face.h); -z for decompositions.
   Eigen::Vector3d rest_normal_O = -Eigen::Vector3d::UnitZ();
 };
@@ -28,7 +30,7 @@ struct PreparedMesh {
 [[nodiscard]] std::shared_ptr<const PreparedMesh> prepare_mesh(const ObjectSpec& spec);
 
 /// What a PreparedMesh depends on: the mesh file, its scale, the collision settings and the
-/// centre-of-mass offset (which picks the resting face). Specs with equal keys share one.
+/// centre-of-mass offset, metres and fractions (which picks the resting face). Specs with equal keys share one.
 [[nodiscard]] std::string prepared_mesh_key(const ObjectSpec& spec);
 
 }  // namespace griplab::engine

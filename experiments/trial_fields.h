@@ -116,6 +116,9 @@ void visit_trial_fields(V& v, TrialSettings& t) {
   v("object.hull_max_vertices", o.hull_max_vertices, {"1", ">= 4", "vertex budget of each convex hull"});
   v("object.mass_kg", o.mass_kg, {"kg", "> 0", "object mass"});
   v("object.com_offset_m", o.com_offset_m, {"m", "finite", "centre of mass relative to the uniform-density centroid, shape frame"});
+  v("object.com_offset_x_fraction", o.com_offset_fraction[0], {"1", "[-0.5, 0.5]", "further centre-of-mass offset along shape x, a fraction of the shape's half-extent"});
+  v("object.com_offset_y_fraction", o.com_offset_fraction[1], {"1", "[-0.5, 0.5]", "the same along shape y"});
+  v("object.com_offset_z_fraction", o.com_offset_fraction[2], {"1", "[-0.5, 0.5]", "the same along shape z"});
   v("object.mu", o.mu, {"1", "(0, 5]", "finger-object static friction coefficient (exact, per pair)"});
   v("object.mu_table", o.mu_table, {"1", "[0, 5]", "object-table friction coefficient (exact, per pair)"});
   v("object.mu_kinetic", o.mu_kinetic, {"1", "-1 or (0, mu]", "kinetic finger-object coefficient while sliding; -1 = mu"});

@@ -41,11 +41,13 @@ if(NOT GRIPLAB_UNIT_TESTS_ONLY)
   target_link_libraries(validation_contact_force_qp_cgal_test PRIVATE CGAL::CGAL)
 endif()
 
-# The placement test builds Bullet shapes itself (engine/bullet_object_shape.h is internal).
-if(TARGET engine_scene_placement_test)
-  target_link_libraries(engine_scene_placement_test PRIVATE PkgConfig::BULLET64)
-  target_compile_definitions(engine_scene_placement_test PRIVATE BT_USE_DOUBLE_PRECISION)
-endif()
+# These tests build Bullet shapes themselves (engine/bullet_object_shape.h is internal).
+foreach(target engine_scene_placement_test engine_object_com_offset_test)
+  if(TARGET ${target})
+    target_link_libraries(${target} PRIVATE PkgConfig::BULLET64)
+    target_compile_definitions(${target} PRIVATE BT_USE_DOUBLE_PRECISION)
+  endif()
+endforeach()
 
 # Tests that run the griplab command line need it built.
 foreach(target experiments_cli_determinism_test experiments_cli_trace_trials_test
