@@ -10,6 +10,8 @@ find_package(assimp REQUIRED)
 find_package(urdfdom REQUIRED)
 # Distance queries between objects (engine/object_geometry.h); FCL brings libccd.
 find_package(fcl REQUIRED)
+# Embree 3: the ray-cast depth camera (engine/camera/).
+find_package(embree 3 REQUIRED)
 pkg_check_modules(TINYXML REQUIRED IMPORTED_TARGET tinyxml)
 find_package(tomlplusplus QUIET)
 if(NOT TARGET tomlplusplus::tomlplusplus)
