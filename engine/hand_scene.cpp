@@ -377,6 +377,9 @@ Eigen::Isometry3d HandScene::other_object_shape_pose_W(int i) const {
   return s.T_W_B * impl_->other_shapes[static_cast<std::size_t>(i)].T_O_B.inverse();
 }
 
+MultibodyWorld& HandScene::world() { return impl_->world; }
+BodyId HandScene::object_body() const { return impl_->object; }
+
 int HandScene::tip_link(int finger) const {
   impl_->check_finger(finger);
   return impl_->tip_links[static_cast<std::size_t>(finger)];

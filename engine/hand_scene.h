@@ -110,6 +110,10 @@ class HandScene final : public Scene {
   [[nodiscard]] Eigen::Isometry3d other_object_shape_pose_W(int i) const;
   /// Index of finger `finger`'s tip link in the hand.
   [[nodiscard]] int tip_link(int finger) const;
+  /// The world the scene simulates (for a camera's mirror of it, camera/world_mirror.h) and the
+  /// target object's body in it.
+  [[nodiscard]] MultibodyWorld& world();
+  [[nodiscard]] BodyId object_body() const;
   /// The contacts of finger `finger`'s tip link with the target after the last step, read from
   /// the link's side (body_contact.h: normal and friction, world frame). `out` is refilled.
   void tip_contacts(int finger, std::vector<BodyContact>& out) const;

@@ -36,12 +36,14 @@ struct RayScene::Impl {
     rtcReleaseDevice(device);
   }
 
-  int add(RTCGeometry geometry) {
-    rtcCommitGeometry(geometry);
+  int add(const std::vector<RTCGeometry>& parts) {
     Body b;
     b.scene = rtcNewScene(device);
-    rtcAttachGeometry(b.scene, geometry);
-    rtcReleaseGeometry(geometry);
+    for (RTCGeometry geometry : parts) {
+      rtcCommitGeometry(geometry);
+      rtcAttachGeometry(b.scene, geometry);
+      rtcReleaseGeometry(geometry);
+    }
     rtcCommitScene(b.scene);
     b.instance = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_INSTANCE);
     rtcSetGeometryInstancedScene(b.instance, b.scene);
@@ -70,52 +72,85 @@ struct RayScene::Impl {
 RayScene::RayScene() : impl_(std::make_unique<Impl>()) {}
 RayScene::~RayScene() = default;
 
-int RayScene::add_triangles(const std::vector<Eigen::Vector3d>& vertices_B,
-                            const std::vector<std::array<int, 3>>& triangles) {
-  if (vertices_B.empty() || triangles.empty()) throw std::invalid_argument("RayScene: a body needs triangles");
-  RTCGeometry g = rtcNewGeometry(impl_->device, RTC_GEOMETRY_TYPE_TRIANGLE);
-  auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
-                                                        3 * sizeof(float), vertices_B.size()));
-  for (std::size_t i = 0; i < vertices_B.size(); ++i) {
-    for (int a = 0; a < 3; ++a) v[3 * i + a] = static_cast<float>(vertices_B[i][a]);
+void RayBodyGeometry::add_box(const Eigen::Isometry3d& T_B_box, const Eigen::Vector3d& size_m) {
+  const auto first = static_cast<int>(vertices_B.size());
+  for (int k = 0; k < 8; ++k) {
+    vertices_B.push_back(T_B_box * Eigen::Vector3d((k & 1 ? 0.5 : -0.5) * size_m.x(), (k & 2 ? 0.5 : -0.5) * size_m.y(),
+                                                   (k & 4 ? 0.5 : -0.5) * size_m.z()));
   }
-  auto* f = static_cast<unsigned*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
-                                                           3 * sizeof(unsigned), triangles.size()));
-  const auto n = static_cast<int>(vertices_B.size());
-  for (std::size_t i = 0; i < triangles.size(); ++i) {
-    for (int a = 0; a < 3; ++a) {
-      const int k = triangles[i][static_cast<std::size_t>(a)];
+  // Two triangles per face, wound outward: -z, +z, -y, +y, -x, +x.
+  constexpr std::array<std::array<int, 3>, 12> kFaces = {{{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6},
+                                                          {0, 1, 4}, {1, 5, 4}, {2, 6, 3}, {3, 6, 7},
+                                                          {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}}};
+  for (const auto& f : kFaces) triangles.push_back({first + f[0], first + f[1], first + f[2]});
+}
+
+namespace {
+
+RTCGeometry triangle_geometry(RTCDevice device, const RayBodyGeometry& g) {
+  const auto n = static_cast<int>(g.vertices_B.size());
+  for (std::size_t i = 0; i < g.triangles.size(); ++i) {
+    for (const int k : g.triangles[i]) {
       if (k < 0 || k >= n) {
-        rtcReleaseGeometry(g);
         throw std::invalid_argument("RayScene: triangle " + std::to_string(i) + " names vertex " + std::to_string(k));
       }
-      f[3 * i + static_cast<std::size_t>(a)] = static_cast<unsigned>(k);
     }
   }
-  return impl_->add(g);
+  RTCGeometry geometry = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
+  auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+                                                        3 * sizeof(float), g.vertices_B.size()));
+  for (std::size_t i = 0; i < g.vertices_B.size(); ++i) {
+    for (int a = 0; a < 3; ++a) v[3 * i + static_cast<std::size_t>(a)] = static_cast<float>(g.vertices_B[i][a]);
+  }
+  auto* f = static_cast<unsigned*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                                                           3 * sizeof(unsigned), g.triangles.size()));
+  for (std::size_t i = 0; i < g.triangles.size(); ++i) {
+    for (std::size_t a = 0; a < 3; ++a) f[3 * i + a] = static_cast<unsigned>(g.triangles[i][a]);
+  }
+  return geometry;
+}
+
+RTCGeometry sphere_geometry(RTCDevice device, const RayBodyGeometry& g) {
+  RTCGeometry geometry = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_SPHERE_POINT);
+  auto* p = static_cast<float*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4,
+                                                        4 * sizeof(float), g.spheres_B.size()));
+  for (std::size_t i = 0; i < g.spheres_B.size(); ++i) {
+    for (int a = 0; a < 4; ++a) p[4 * i + static_cast<std::size_t>(a)] = static_cast<float>(g.spheres_B[i][a]);
+  }
+  return geometry;
+}
+
+}  // namespace
+
+int RayScene::add_body(const RayBodyGeometry& g) {
+  if (g.empty()) throw std::invalid_argument("RayScene: a body needs triangles or spheres");
+  for (const Eigen::Vector4d& s : g.spheres_B) {
+    if (!(s.w() > 0.0)) throw std::invalid_argument("RayScene: a sphere needs a radius > 0");
+  }
+  std::vector<RTCGeometry> parts;
+  if (!g.triangles.empty()) parts.push_back(triangle_geometry(impl_->device, g));
+  if (!g.spheres_B.empty()) parts.push_back(sphere_geometry(impl_->device, g));
+  return impl_->add(parts);
+}
+
+int RayScene::add_triangles(const std::vector<Eigen::Vector3d>& vertices_B,
+                            const std::vector<std::array<int, 3>>& triangles) {
+  RayBodyGeometry g;
+  g.vertices_B = vertices_B;
+  g.triangles = triangles;
+  return add_body(g);
 }
 
 int RayScene::add_sphere(double radius_m) {
-  if (!(radius_m > 0.0)) throw std::invalid_argument("RayScene: a sphere needs a radius > 0");
-  RTCGeometry g = rtcNewGeometry(impl_->device, RTC_GEOMETRY_TYPE_SPHERE_POINT);
-  auto* p = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4,
-                                                        4 * sizeof(float), 1));
-  p[0] = p[1] = p[2] = 0.0F;
-  p[3] = static_cast<float>(radius_m);
-  return impl_->add(g);
+  RayBodyGeometry g;
+  g.spheres_B.emplace_back(0.0, 0.0, 0.0, radius_m);
+  return add_body(g);
 }
 
 int RayScene::add_box(const Eigen::Vector3d& size_m) {
-  std::vector<Eigen::Vector3d> v;
-  for (int k = 0; k < 8; ++k) {
-    v.emplace_back((k & 1 ? 0.5 : -0.5) * size_m.x(), (k & 2 ? 0.5 : -0.5) * size_m.y(),
-                   (k & 4 ? 0.5 : -0.5) * size_m.z());
-  }
-  // Two triangles per face, wound outward.
-  const std::vector<std::array<int, 3>> t = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6},   // -z, +z
-                                             {0, 1, 4}, {1, 5, 4}, {2, 6, 3}, {3, 6, 7},   // -y, +y
-                                             {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};  // -x, +x
-  return add_triangles(v, t);
+  RayBodyGeometry g;
+  g.add_box(Eigen::Isometry3d::Identity(), size_m);
+  return add_body(g);
 }
 
 void RayScene::set_pose(int body, const Eigen::Isometry3d& T_W_B) {

@@ -16,6 +16,18 @@
 
 namespace griplab::engine {
 
+/// The surface of one rigid body, frame B: triangles (vertex indices into vertices_B) and exact
+/// spheres (centre xyz, radius).
+struct RayBodyGeometry {
+  std::vector<Eigen::Vector3d> vertices_B;
+  std::vector<std::array<int, 3>> triangles;
+  std::vector<Eigen::Vector4d> spheres_B;
+
+  /// Appends a box of full extents `size_m` placed at `T_B_box` (12 triangles, wound outward).
+  void add_box(const Eigen::Isometry3d& T_B_box, const Eigen::Vector3d& size_m);
+  [[nodiscard]] bool empty() const { return triangles.empty() && spheres_B.empty(); }
+};
+
 class RayScene final {
  public:
   static constexpr int kNoBody = -1;
@@ -31,6 +43,9 @@ class RayScene final {
   RayScene(const RayScene&) = delete;
   RayScene& operator=(const RayScene&) = delete;
 
+  /// A body of any of the surfaces above. Returns its id. Throws std::invalid_argument for an
+  /// empty geometry, a triangle naming a missing vertex or a radius <= 0.
+  int add_body(const RayBodyGeometry& geometry);
   /// A body bounded by triangles (vertex indices into `vertices_B`, frame B). Returns its id.
   int add_triangles(const std::vector<Eigen::Vector3d>& vertices_B,
                     const std::vector<std::array<int, 3>>& triangles);

@@ -1,0 +1,145 @@
+#include "engine/camera/world_mirror.h"
+
+#include "engine/robot/multibody_world_internal.h"
+
+#include <LinearMath/btConvexHullComputer.h>
+
+#include <numbers>
+#include <stdexcept>
+#include <string>
+
+namespace griplab::engine {
+namespace {
+
+Eigen::Isometry3d to_eigen(const btTransform& t) {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) T.linear()(r, c) = t.getBasis()[r][c];
+    T.translation()[r] = t.getOrigin()[r];
+  }
+  return T;
+}
+
+Eigen::Vector3d to_eigen(const btVector3& v) { return {v.x(), v.y(), v.z()}; }
+
+void append_hull(const btConvexHullShape& hull, const Eigen::Isometry3d& T, RayBodyGeometry& out) {
+  btConvexHullComputer computer;
+  const btVector3* points = hull.getUnscaledPoints();
+  computer.compute(&points[0].x(), sizeof(btVector3), hull.getNumPoints(), 0.0, 0.0);
+  const auto first = static_cast<int>(out.vertices_B.size());
+  for (int i = 0; i < computer.vertices.size(); ++i) out.vertices_B.push_back(T * to_eigen(computer.vertices[i]));
+  for (int f = 0; f < computer.faces.size(); ++f) {
+    // Each face is a planar polygon, counter-clockwise from outside: fan it into triangles.
+    const btConvexHullComputer::Edge* start = &computer.edges[computer.faces[f]];
+    const int a = start->getSourceVertex();
+    for (const btConvexHullComputer::Edge* e = start->getNextEdgeOfFace(); e->getTargetVertex() != a;
+         e = e->getNextEdgeOfFace()) {
+      out.triangles.push_back({first + a, first + e->getSourceVertex(), first + e->getTargetVertex()});
+    }
+  }
+}
+
+void append_cylinder_z(double r, double half_h, const Eigen::Isometry3d& T, RayBodyGeometry& out) {
+  constexpr int kSides = 48;
+  const auto first = static_cast<int>(out.vertices_B.size());
+  for (int i = 0; i < kSides; ++i) {
+    const double a = 2.0 * std::numbers::pi * i / kSides;
+    for (const double z : {-half_h, half_h}) out.vertices_B.push_back(T * Eigen::Vector3d(r * std::cos(a), r * std::sin(a), z));
+  }
+  out.vertices_B.push_back(T * Eigen::Vector3d(0.0, 0.0, -half_h));
+  out.vertices_B.push_back(T * Eigen::Vector3d(0.0, 0.0, half_h));
+  const int bottom = first + 2 * kSides, top = bottom + 1;
+  for (int i = 0; i < kSides; ++i) {
+    const int lo = first + 2 * i, hi = lo + 1;
+    const int lo2 = first + 2 * ((i + 1) % kSides), hi2 = lo2 + 1;
+    out.triangles.push_back({lo, lo2, hi});
+    out.triangles.push_back({hi, lo2, hi2});
+    out.triangles.push_back({bottom, lo2, lo});
+    out.triangles.push_back({top, hi, hi2});
+  }
+}
+
+void append_shape(const btCollisionShape& shape, const Eigen::Isometry3d& T, RayBodyGeometry& out) {
+  switch (shape.getShapeType()) {
+    case BOX_SHAPE_PROXYTYPE: {
+      const auto& box = static_cast<const btBoxShape&>(shape);
+      out.add_box(T, 2.0 * to_eigen(box.getHalfExtentsWithMargin()));
+      return;
+    }
+    case SPHERE_SHAPE_PROXYTYPE: {
+      const auto& sphere = static_cast<const btSphereShape&>(shape);
+      const Eigen::Vector3d c = T.translation();
+      out.spheres_B.emplace_back(c.x(), c.y(), c.z(), sphere.getRadius());
+      return;
+    }
+    case CYLINDER_SHAPE_PROXYTYPE: {
+      const auto& cylinder = static_cast<const btCylinderShape&>(shape);
+      const Eigen::Vector3d h = to_eigen(cylinder.getHalfExtentsWithMargin());
+      Eigen::Isometry3d T_axis = T;  // turn the cylinder's own axis onto z
+      if (cylinder.getUpAxis() == 0) T_axis.linear() *= Eigen::AngleAxisd(std::numbers::pi / 2, Eigen::Vector3d::UnitY()).toRotationMatrix();
+      if (cylinder.getUpAxis() == 1) T_axis.linear() *= Eigen::AngleAxisd(-std::numbers::pi / 2, Eigen::Vector3d::UnitX()).toRotationMatrix();
+      const int up = cylinder.getUpAxis();
+      append_cylinder_z(h[(up + 1) % 3], h[up], T_axis, out);
+      return;
+    }
+    case CONVEX_HULL_SHAPE_PROXYTYPE:
+      append_hull(static_cast<const btConvexHullShape&>(shape), T, out);
+      return;
+    case COMPOUND_SHAPE_PROXYTYPE: {
+      const auto& compound = static_cast<const btCompoundShape&>(shape);
+      for (int i = 0; i < compound.getNumChildShapes(); ++i) {
+        append_shape(*compound.getChildShape(i), T * to_eigen(compound.getChildTransform(i)), out);
+      }
+      return;
+    }
+    case STATIC_PLANE_PROXYTYPE: {
+      const auto& plane = static_cast<const btStaticPlaneShape&>(shape);
+      const Eigen::Vector3d n = to_eigen(plane.getPlaneNormal());
+      Eigen::Isometry3d T_plane = T;
+      T_plane.linear() *= Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), n).toRotationMatrix();
+      T_plane.translation() += T.linear() * (n * plane.getPlaneConstant());
+      out.add_box(T_plane * Eigen::Translation3d(0.0, 0.0, -0.005), Eigen::Vector3d(4.0, 4.0, 0.01));
+      return;
+    }
+    default:
+      throw std::invalid_argument("WorldMirror: cannot draw Bullet collision shape type " +
+                                  std::to_string(shape.getShapeType()) + " (" + shape.getName() + ")");
+  }
+}
+
+}  // namespace
+
+WorldMirror::WorldMirror(MultibodyWorld& world) : world_(world) {
+  const MultibodyWorld::Impl& w = world.internals();
+  for (std::size_t id = 0; id < w.bodies.size(); ++id) {
+    const btCollisionObject* object = w.bodies[id];
+    if (object == nullptr) continue;
+    RayBodyGeometry g;
+    append_shape(*object->getCollisionShape(), Eigen::Isometry3d::Identity(), g);
+    const int ray = scene_.add_body(g);
+    scene_.set_pose(ray, to_eigen(object->getWorldTransform()));
+    bodies_.push_back(BodyId{static_cast<int>(id)});
+  }
+}
+
+void WorldMirror::update() {
+  const MultibodyWorld::Impl& w = world_.internals();
+  for (std::size_t ray = 0; ray < bodies_.size(); ++ray) {
+    const btCollisionObject* object = w.bodies[static_cast<std::size_t>(bodies_[ray].value)];
+    if (object != nullptr) scene_.set_pose(static_cast<int>(ray), to_eigen(object->getWorldTransform()));
+  }
+}
+
+BodyId WorldMirror::body_of(int ray_body) const {
+  if (ray_body < 0 || ray_body >= static_cast<int>(bodies_.size())) return BodyId{};
+  return bodies_[static_cast<std::size_t>(ray_body)];
+}
+
+int WorldMirror::ray_body_of(BodyId body) const {
+  for (std::size_t i = 0; i < bodies_.size(); ++i) {
+    if (bodies_[i] == body) return static_cast<int>(i);
+  }
+  return RayScene::kNoBody;
+}
+
+}  // namespace griplab::engine

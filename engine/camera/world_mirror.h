@@ -1,0 +1,39 @@
+#pragma once
+// Every body of a MultibodyWorld in a RayScene (ray_scene.h): the table, rigid objects and each
+// link of an articulated hand, one ray body per collision object, built once from its Bullet
+// collision shape and placed by its Bullet pose at every update().
+//
+// Surfaces: boxes and convex hulls as triangles (a hull through Bullet's convex hull of its
+// points), spheres exact, cylinders as 48-sided prisms, compounds by their children, the table
+// plane as a 4 x 4 m square at its height. Collision margins are left out: the mirror is the
+// shapes' core, within the world's margin (WorldSettings) of the surface Bullet collides.
+
+#include "engine/camera/ray_scene.h"
+#include "engine/robot/body_contact.h"
+#include "engine/robot/multibody_world.h"
+
+#include <vector>
+
+namespace griplab::engine {
+
+class WorldMirror final {
+ public:
+  /// Builds the mirror of every body in `world` now; throws std::invalid_argument naming a
+  /// collision shape it cannot draw. `world` must outlive the mirror.
+  explicit WorldMirror(MultibodyWorld& world);
+
+  /// Moves every ray body to its body's pose after the last step.
+  void update();
+  [[nodiscard]] RayScene& scene() { return scene_; }
+  /// The world body behind ray body `ray_body`; an invalid BodyId for RayScene::kNoBody.
+  [[nodiscard]] BodyId body_of(int ray_body) const;
+  /// The ray body of `body`; RayScene::kNoBody if it is not mirrored.
+  [[nodiscard]] int ray_body_of(BodyId body) const;
+
+ private:
+  MultibodyWorld& world_;
+  RayScene scene_;
+  std::vector<BodyId> bodies_;  ///< by ray body
+};
+
+}  // namespace griplab::engine
