@@ -16,7 +16,7 @@ packages=(
   libfcl-dev libccd-dev liburdfdom-dev libtinyxml-dev
   googletest libgtest-dev libgmock-dev libbenchmark-dev
   gnuplot-nox libopenmpi-dev openmpi-bin
-  libcgal-dev coinor-libipopt-dev libembree-dev
+  libcgal-dev coinor-libipopt-dev libembree-dev libpng-dev
 )
 
 missing=()

@@ -22,5 +22,7 @@ find_package(CLI11 CONFIG REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(SQLite3 REQUIRED)
 find_package(Threads REQUIRED)
+# libpng: snapshot pictures (experiments/png_image.h).
+find_package(PNG REQUIRED)
 find_package(MPI QUIET COMPONENTS CXX)
 find_program(GNUPLOT_EXECUTABLE gnuplot)

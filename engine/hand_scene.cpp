@@ -362,6 +362,11 @@ void HandScene::tip_contacts(int finger, std::vector<BodyContact>& out) const {
 
 int HandScene::other_object_count() const { return static_cast<int>(impl_->other_bodies.size()); }
 
+BodyId HandScene::other_body(int i) const {
+  if (i < 0 || i >= other_object_count()) throw std::invalid_argument("HandScene: no other object " + std::to_string(i));
+  return impl_->other_ids[static_cast<std::size_t>(i)];
+}
+
 BodyState HandScene::other_object_state(int i) const {
   const Impl& s = *impl_;
   if (i < 0 || i >= other_object_count()) throw std::invalid_argument("HandScene: no other object " + std::to_string(i));
@@ -377,7 +382,7 @@ Eigen::Isometry3d HandScene::other_object_shape_pose_W(int i) const {
   return s.T_W_B * impl_->other_shapes[static_cast<std::size_t>(i)].T_O_B.inverse();
 }
 
-MultibodyWorld& HandScene::world() { return impl_->world; }
+const MultibodyWorld& HandScene::world() const { return impl_->world; }
 BodyId HandScene::object_body() const { return impl_->object; }
 
 int HandScene::tip_link(int finger) const {

@@ -103,6 +103,7 @@ class HandScene final : public Scene {
   /// The other objects, in HandSceneSpec::others order.
   [[nodiscard]] int other_object_count() const;
   [[nodiscard]] BodyState other_object_state(int i) const;
+  [[nodiscard]] BodyId other_body(int i) const;
   /// Pose of the target's shape frame O.
   [[nodiscard]] Eigen::Isometry3d object_shape_pose_W() const;
   /// Pose of other object i's shape frame O (object_spec.h: the mesh file's frame, or the
@@ -112,7 +113,7 @@ class HandScene final : public Scene {
   [[nodiscard]] int tip_link(int finger) const;
   /// The world the scene simulates (for a camera's mirror of it, camera/world_mirror.h) and the
   /// target object's body in it.
-  [[nodiscard]] MultibodyWorld& world();
+  [[nodiscard]] const MultibodyWorld& world() const;
   [[nodiscard]] BodyId object_body() const;
   /// The contacts of finger `finger`'s tip link with the target after the last step, read from
   /// the link's side (body_contact.h: normal and friction, world frame). `out` is refilled.

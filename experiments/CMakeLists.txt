@@ -6,7 +6,7 @@ target_include_directories(griplab_experiments PUBLIC ${PROJECT_SOURCE_DIR}
 add_dependencies(griplab_experiments griplab_git_sha)
 target_link_libraries(griplab_experiments
   PUBLIC griplab_engine griplab_policies
-  PRIVATE tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json SQLite::SQLite3 Threads::Threads)
+  PRIVATE tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json SQLite::SQLite3 Threads::Threads PNG::PNG)
 target_compile_definitions(griplab_experiments PRIVATE
   GRIPLAB_VERSION="${PROJECT_VERSION}"
   GRIPLAB_BUILD_TYPE="${CMAKE_BUILD_TYPE}" GRIPLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

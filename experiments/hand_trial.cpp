@@ -268,6 +268,7 @@ void HandLift::emit_trace() {
   s.hand_p_W = scene_.hand_pose_W().translation();
   s.slip_mm = 1e3 * slip_.since_lift_m();
   if (policy_commands()) s.estimate = policy_->estimate();
+  s.scene = &scene_;
   trace_(s);
 }
 

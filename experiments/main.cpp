@@ -10,6 +10,7 @@
 #include "experiments/report_writers.h"
 #include "experiments/result_store.h"
 #include "experiments/run_context.h"
+#include "experiments/snapshot.h"
 #include "experiments/sweep_runner.h"
 #include "experiments/trace_overlay.h"
 #include "experiments/trace_writer.h"
@@ -232,6 +233,8 @@ struct CliArgs {
   bool verbose = false;
   std::string format = "text";
   std::vector<std::uint64_t> trace_trials;
+  std::uint64_t snapshot_trial = 0;
+  std::vector<double> snapshot_at_s;
   std::vector<std::string> shard_dirs;
   std::string what;
   std::string check_file;
@@ -240,6 +243,7 @@ struct CliArgs {
 struct Subcommands {
   CLI::App* run = nullptr;
   CLI::App* trace = nullptr;
+  CLI::App* snapshot = nullptr;
   CLI::App* merge = nullptr;
   CLI::App* list = nullptr;
   CLI::App* check = nullptr;
@@ -267,6 +271,13 @@ Subcommands add_subcommands(CLI::App& app, CliArgs& a) {
   c.trace->add_option("--set", a.sets, "override a value: KEY=VALUE");
   c.trace->add_option("--trial", a.trace_trials, "trial index (default 0); repeat for an overlay");
   c.trace->add_option("--out", a.out_dir, "output directory (default runs/NAME-trace)");
+
+  c.snapshot = app.add_subcommand("snapshot", "run a trial and draw the scene at given times (PNG)");
+  c.snapshot->add_option("experiment", a.experiment, "experiment file or name")->required();
+  c.snapshot->add_option("--set", a.sets, "override a value: KEY=VALUE");
+  c.snapshot->add_option("--trial", a.snapshot_trial, "trial index (default 0)");
+  c.snapshot->add_option("--at", a.snapshot_at_s, "simulated times [s], comma-separated")->delimiter(',')->required();
+  c.snapshot->add_option("--out", a.out_dir, "output directory (default runs/NAME-snapshots)");
 
   c.merge = app.add_subcommand("merge", "merge shard run directories");
   c.merge->add_option("out_dir", a.out_dir, "merged run directory")->required();
@@ -383,6 +394,22 @@ int trace_command(const CliArgs& a) {
   return 0;
 }
 
+int snapshot_command(const CliArgs& a) {
+  Experiment e = load(a.experiment, a.sets, std::nullopt, std::nullopt);
+  const std::filesystem::path dir = a.out_dir.empty() ? std::filesystem::path("runs") / (e.name() + "-snapshots")
+                                                      : std::filesystem::path(a.out_dir);
+  const SnapshotResult r = write_snapshots(e, a.snapshot_trial, a.snapshot_at_s, dir);
+  std::cout << "trial " << r.row.trial << ": " << engine::to_string(r.row.outcome) << "\n";
+  for (std::size_t i = 0; i < r.images.size(); ++i) {
+    std::cout << "t = " << format_number(r.taken_at_s[i]) << " s -> " << r.images[i].string() << "\n";
+  }
+  if (r.images.size() < a.snapshot_at_s.size()) {
+    std::cerr << "griplab: the trial ended at " << format_number(r.row.metrics.sim_s) << " s, before --at "
+              << format_number(a.snapshot_at_s[r.images.size()]) << "\n";
+  }
+  return 0;
+}
+
 int check_command(const CliArgs& a) {
   Experiment e = load(a.check_file, a.sets, std::nullopt, std::nullopt);
   std::cout << e.file().path.string() << ": ok, " << e.file().group_count() << " groups x "
@@ -413,6 +440,7 @@ int main(int argc, char** argv) {
   try {
     if (sub.run->parsed()) return run_command(args, mpi);
     if (sub.trace->parsed()) return trace_command(args);
+    if (sub.snapshot->parsed()) return snapshot_command(args);
     if (sub.merge->parsed()) {
       const std::vector<std::filesystem::path> dirs(args.shard_dirs.begin(), args.shard_dirs.end());
       print_file(merge_runs(args.out_dir, dirs).out_dir / "summary.md");

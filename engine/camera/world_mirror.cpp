@@ -109,7 +109,7 @@ void append_shape(const btCollisionShape& shape, const Eigen::Isometry3d& T, Ray
 
 }  // namespace
 
-WorldMirror::WorldMirror(MultibodyWorld& world) : world_(world) {
+WorldMirror::WorldMirror(const MultibodyWorld& world) : world_(world) {
   const MultibodyWorld::Impl& w = world.internals();
   for (std::size_t id = 0; id < w.bodies.size(); ++id) {
     const btCollisionObject* object = w.bodies[id];

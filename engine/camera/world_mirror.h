@@ -20,7 +20,7 @@ class WorldMirror final {
  public:
   /// Builds the mirror of every body in `world` now; throws std::invalid_argument naming a
   /// collision shape it cannot draw. `world` must outlive the mirror.
-  explicit WorldMirror(MultibodyWorld& world);
+  explicit WorldMirror(const MultibodyWorld& world);
 
   /// Moves every ray body to its body's pose after the last step.
   void update();
@@ -31,7 +31,7 @@ class WorldMirror final {
   [[nodiscard]] int ray_body_of(BodyId body) const;
 
  private:
-  MultibodyWorld& world_;
+  const MultibodyWorld& world_;
   RayScene scene_;
   std::vector<BodyId> bodies_;  ///< by ray body
 };
