@@ -126,7 +126,9 @@ struct TacDexGraspStep {
   std::vector<Eigen::Vector3d> target_W;  ///< per sensor, on the object; zero out of touch [N]
   /// Per sensor, Eq. 4's floor on the normal target, |f_t| / mu^t; zero out of touch or with
   /// the bound off [N]. With mu^t estimated from the same readings (Eq. 5: the largest ratio,
-  /// windowed) it never exceeds the finger's measured normal force, |f_t| / mu^t <= f_n.
+  /// windowed) it never exceeds the finger's measured normal force, |f_t| / mu^t <= f_n, for
+  /// a finger that enters the estimate (pressing at least ratio_min_normal_N) at a ratio
+  /// below mu_max.
   std::vector<double> normal_min_N;
 };
 
