@@ -12,7 +12,6 @@
 #include <Eigen/Core>
 
 #include <limits>
-
 #include <string_view>
 #include <vector>
 
