@@ -41,8 +41,8 @@ void check_times(const std::vector<double>& at_s) {
 
 engine::PinholeCamera snapshot_camera(const Eigen::Vector3d& target_W) {
   engine::PinholeCamera c;
-  c.intrinsics = engine::PinholeIntrinsics::from_fov(kWidth, kHeight, kFieldOfView_rad,
-                                                     2.0 * std::atan(std::tan(0.5 * kFieldOfView_rad) * kHeight / kWidth));
+  const double vertical_rad = 2.0 * std::atan(std::tan(0.5 * kFieldOfView_rad) * kHeight / kWidth);
+  c.intrinsics = engine::PinholeIntrinsics::from_fov(kWidth, kHeight, kFieldOfView_rad, vertical_rad);
   c.near_m = 0.05;
   c.far_m = 10.0;
   const Eigen::Vector3d aim_W = target_W + Eigen::Vector3d(0.0, 0.0, 0.04);  // between object and palm
@@ -71,7 +71,9 @@ RgbImage shade(const engine::DepthFrame& f, const engine::PinholeCamera& camera,
         light = 0.3 + 0.7 * std::abs(f.normal_W[i].dot(light_W));
       }
       std::uint8_t* p = image.pixel(u, v);
-      for (int k = 0; k < 3; ++k) p[k] = static_cast<std::uint8_t>(std::lround(255.0 * std::clamp(c[static_cast<std::size_t>(k)] * light, 0.0, 1.0)));
+      for (std::size_t k = 0; k < 3; ++k) {
+        p[k] = static_cast<std::uint8_t>(std::lround(255.0 * std::clamp(c[k] * light, 0.0, 1.0)));
+      }
     }
   }
   return image;

@@ -44,7 +44,9 @@ void append_cylinder_z(double r, double half_h, const Eigen::Isometry3d& T, RayB
   const auto first = static_cast<int>(out.vertices_B.size());
   for (int i = 0; i < kSides; ++i) {
     const double a = 2.0 * std::numbers::pi * i / kSides;
-    for (const double z : {-half_h, half_h}) out.vertices_B.push_back(T * Eigen::Vector3d(r * std::cos(a), r * std::sin(a), z));
+    for (const double z : {-half_h, half_h}) {
+      out.vertices_B.push_back(T * Eigen::Vector3d(r * std::cos(a), r * std::sin(a), z));
+    }
   }
   out.vertices_B.push_back(T * Eigen::Vector3d(0.0, 0.0, -half_h));
   out.vertices_B.push_back(T * Eigen::Vector3d(0.0, 0.0, half_h));
@@ -75,10 +77,10 @@ void append_shape(const btCollisionShape& shape, const Eigen::Isometry3d& T, Ray
     case CYLINDER_SHAPE_PROXYTYPE: {
       const auto& cylinder = static_cast<const btCylinderShape&>(shape);
       const Eigen::Vector3d h = to_eigen(cylinder.getHalfExtentsWithMargin());
-      Eigen::Isometry3d T_axis = T;  // turn the cylinder's own axis onto z
-      if (cylinder.getUpAxis() == 0) T_axis.linear() *= Eigen::AngleAxisd(std::numbers::pi / 2, Eigen::Vector3d::UnitY()).toRotationMatrix();
-      if (cylinder.getUpAxis() == 1) T_axis.linear() *= Eigen::AngleAxisd(-std::numbers::pi / 2, Eigen::Vector3d::UnitX()).toRotationMatrix();
       const int up = cylinder.getUpAxis();
+      Eigen::Isometry3d T_axis = T;  // the prism is built along z: turn z onto the cylinder's axis
+      if (up == 0) T_axis.linear() *= Eigen::AngleAxisd(std::numbers::pi / 2, Eigen::Vector3d::UnitY()).matrix();
+      if (up == 1) T_axis.linear() *= Eigen::AngleAxisd(-std::numbers::pi / 2, Eigen::Vector3d::UnitX()).matrix();
       append_cylinder_z(h[(up + 1) % 3], h[up], T_axis, out);
       return;
     }

@@ -1,6 +1,7 @@
 // A depth camera over a simulated LEAP Hand scene (engine/camera/world_mirror.h): the mirror
 // holds every body, the object's segmented points lie on its surface at its simulated pose
-// (also after it has moved), the table is at z = 0, and the hand's links are seen as the hand.
+// (also after it has moved), the table is at z = 0, the hand's links are seen as the hand, and a
+// cylinder is its 48-sided prism.
 
 #include "engine/camera/depth_frame.h"
 #include "engine/camera/world_mirror.h"
@@ -10,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 
 namespace griplab::engine {
 namespace {
@@ -75,6 +77,39 @@ TEST(WorldMirror, TheCameraSeesTheSimulatedSceneWhereBulletHasIt) {
   }
   ASSERT_GT((scene.object_state().T_W_B.translation() - centre_W).norm(), 0.003) << "the box did not move";
   check("after it moved");
+}
+
+// A standing cylinder is drawn as a 48-sided prism: every point it shows lies between the prism's
+// flats and the true surface, at most r (1 - cos(pi / 48)) inside the true radius.
+TEST(WorldMirror, ACylinderIsItsPrismWithinTheFlatsDepth) {
+  HandSceneSpec spec;
+  spec.hand = leap_hand();
+  spec.object.shape = ShapeKind::cylinder;
+  spec.object.size_m = Eigen::Vector3d(0.025, 0.0, 0.07);
+  spec.object.mass_kg = 0.05;
+  HandScene scene(spec);
+  WorldMirror mirror(scene.world());
+  mirror.update();
+  PinholeCamera camera;
+  const Eigen::Vector3d centre_W = scene.object_state().T_W_B.translation();
+  camera.look_at(centre_W + Eigen::Vector3d(0.45, -0.45, 0.0), centre_W);  // level: under the palm
+  const std::vector<Eigen::Vector3d> cloud =
+      segmented_points_W(capture_depth(mirror.scene(), camera), camera, mirror.ray_body_of(scene.object_body()));
+  ASSERT_GT(cloud.size(), 500u);
+  const double r = 0.025, h = 0.07;
+  const double flats_m = r * (1.0 - std::cos(std::numbers::pi / 48.0));
+  const Eigen::Isometry3d T_shape_W = scene.object_shape_pose_W().inverse();
+  for (const Eigen::Vector3d& p_W : cloud) {
+    const Eigen::Vector3d p = T_shape_W * p_W;  // the shape frame: axis along z, centred
+    const double radial = std::hypot(p.x(), p.y());
+    const bool on_cap = std::abs(std::abs(p.z()) - 0.5 * h) < 1e-6;
+    if (on_cap) {
+      ASSERT_LE(radial, r + 1e-6);
+    } else {
+      ASSERT_LE(radial, r + 1e-6);
+      ASSERT_GE(radial, r - flats_m - 1e-6) << p.transpose();
+    }
+  }
 }
 
 }  // namespace
