@@ -31,12 +31,18 @@ double box_surface_distance(const Eigen::Vector3d& p_W, const Eigen::Isometry3d&
   return outside > 0.0 ? outside : -q.maxCoeff();
 }
 
-TEST(WorldMirror, TheCameraSeesTheSimulatedSceneWhereBulletHasIt) {
+/// A LEAP Hand over one 50 g object of `shape` and `size_m`.
+HandSceneSpec leap_over(ShapeKind shape, const Eigen::Vector3d& size_m) {
   HandSceneSpec spec;
   spec.hand = leap_hand();
-  spec.object.shape = ShapeKind::box;
-  spec.object.size_m = Eigen::Vector3d(0.05, 0.04, 0.06);
+  spec.object.shape = shape;
+  spec.object.size_m = size_m;
   spec.object.mass_kg = 0.05;
+  return spec;
+}
+
+TEST(WorldMirror, TheCameraSeesTheSimulatedSceneWhereBulletHasIt) {
+  HandSceneSpec spec = leap_over(ShapeKind::box, Eigen::Vector3d(0.05, 0.04, 0.06));
   spec.object_yaw_rad = 0.3;
   HandScene scene(spec);
   WorldMirror mirror(scene.world());
@@ -82,12 +88,7 @@ TEST(WorldMirror, TheCameraSeesTheSimulatedSceneWhereBulletHasIt) {
 // A standing cylinder is drawn as a 48-sided prism: every point it shows lies between the prism's
 // flats and the true surface, at most r (1 - cos(pi / 48)) inside the true radius.
 TEST(WorldMirror, ACylinderIsItsPrismWithinTheFlatsDepth) {
-  HandSceneSpec spec;
-  spec.hand = leap_hand();
-  spec.object.shape = ShapeKind::cylinder;
-  spec.object.size_m = Eigen::Vector3d(0.025, 0.0, 0.07);
-  spec.object.mass_kg = 0.05;
-  HandScene scene(spec);
+  HandScene scene(leap_over(ShapeKind::cylinder, Eigen::Vector3d(0.025, 0.0, 0.07)));
   WorldMirror mirror(scene.world());
   mirror.update();
   PinholeCamera camera;
