@@ -94,6 +94,9 @@ std::string overlay_plot(const std::string& title, const std::vector<std::string
   return s;
 }
 
+/// The most panels of one hand overlay: each is 260 px tall.
+constexpr std::size_t kMaxHandOverlayPanels = 12;
+
 /// Articulated hands (TacDexGrasp's Fig. 3): one panel per trial, stacked on one time axis,
 /// each fingertip's measured normal force (solid) and its policy target (dashed) in the
 /// finger's colour; a finger that never touches draws flat at zero, a target without a policy
@@ -164,6 +167,10 @@ TraceOverlayResult write_trace_overlay(const Experiment& experiment,
     }
   }
   const auto hand = trials.empty() ? nullptr : experiment.resolve(trials.front()).hand_model;
+  if (hand && trials.size() > kMaxHandOverlayPanels) {
+    throw InputError("--trial: " + std::to_string(trials.size()) + " trials of an articulated hand; one figure shows at most " +
+                     std::to_string(kMaxHandOverlayPanels) + " (one panel each)");
+  }
   for (const std::uint64_t t : trials) {
     if (experiment.resolve(t).hand_model != hand) {
       throw InputError("the traced trials " + index_list_text(trials) +

@@ -13,7 +13,8 @@
 //                          (trace_legend) and outcome.
 //                          Articulated hands instead: one panel per trial, each fingertip's
 //                          measured normal force (solid) and the hand policy's target for it
-//                          (dashed), one colour per finger (TacDexGrasp's Fig. 3).
+//                          (dashed), one colour per finger (TacDexGrasp's Fig. 3); at most
+//                          12 trials, and all of one hand.
 //
 // The trials are simulated again (TrialSource::run is a pure function of the trial index), so
 // their rows are those of trials.csv; nothing else in OUT is written.

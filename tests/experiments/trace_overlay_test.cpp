@@ -90,6 +90,21 @@ TEST(TraceOverlay, RefusesTrialsOutOfRangeOrGivenTwice) {
   EXPECT_FALSE(fs::exists(dir.path() / "traces"));  // checked before anything is simulated
 }
 
+// A hand overlay has one panel per trial: more than twelve are refused, before any trial runs.
+TEST(TraceOverlay, RefusesMoreHandPanelsThanOneFigureHolds) {
+  const Experiment e(load_experiment(fs::path(GRIPLAB_SOURCE_DIR) / "experiments/tdg_rotational_slip.toml", {}));
+  const TempDir dir;
+  std::vector<std::uint64_t> thirteen;
+  for (std::uint64_t t = 0; t < 13; ++t) thirteen.push_back(t);
+  try {
+    (void)write_trace_overlay(e, thirteen, dir.path());
+    FAIL() << "13 panels accepted";
+  } catch (const InputError& err) {
+    EXPECT_NE(std::string(err.what()).find("at most 12"), std::string::npos) << err.what();
+  }
+  EXPECT_FALSE(fs::exists(dir.path() / "traces"));
+}
+
 TEST(TraceOverlay, TracedTrialsAreTheSweepsTrialsAndLeaveItsOutputsAlone) {
   const Experiment e = two_smoke_trials();
   const TempDir dir;
