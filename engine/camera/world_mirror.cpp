@@ -1,5 +1,6 @@
 #include "engine/camera/world_mirror.h"
 
+#include "engine/robot/bullet_convert.h"
 #include "engine/robot/multibody_world_internal.h"
 
 #include <LinearMath/btConvexHullComputer.h>
@@ -11,16 +12,7 @@
 namespace griplab::engine {
 namespace {
 
-Eigen::Isometry3d to_eigen(const btTransform& t) {
-  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  for (int r = 0; r < 3; ++r) {
-    for (int c = 0; c < 3; ++c) T.linear()(r, c) = t.getBasis()[r][c];
-    T.translation()[r] = t.getOrigin()[r];
-  }
-  return T;
-}
-
-Eigen::Vector3d to_eigen(const btVector3& v) { return {v.x(), v.y(), v.z()}; }
+using bt::to_eigen;
 
 void append_hull(const btConvexHullShape& hull, const Eigen::Isometry3d& T, RayBodyGeometry& out) {
   btConvexHullComputer computer;
