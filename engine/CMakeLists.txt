@@ -1,5 +1,6 @@
 file(GLOB GRIPLAB_ENGINE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/robot/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/camera/*.cpp)
+     ${CMAKE_CURRENT_SOURCE_DIR}/robot/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/camera/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/grasp/*.cpp)
 add_library(griplab_engine STATIC ${GRIPLAB_ENGINE_SOURCES})
 target_include_directories(griplab_engine PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(griplab_engine

@@ -2,6 +2,7 @@
 
 #include "engine/bullet_object_shape.h"
 #include "engine/field_check.h"
+#include "engine/frame_align.h"
 #include "engine/input_error.h"
 #include "engine/robot/bullet_convert.h"
 #include "engine/robot/multibody_world_internal.h"
@@ -14,23 +15,6 @@
 #include <sstream>
 
 namespace griplab::engine {
-namespace {
-
-/// Rotation taking unit `u` to unit `u_target` and, within that, `v` as close as possible to
-/// `v_target` (both bases completed by cross products).
-Eigen::Matrix3d align(const Eigen::Vector3d& u, const Eigen::Vector3d& v,
-                      const Eigen::Vector3d& u_target, const Eigen::Vector3d& v_target) {
-  const auto frame = [](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
-    Eigen::Matrix3d F;
-    F.col(0) = a.normalized();
-    F.col(1) = (b - b.dot(F.col(0)) * F.col(0)).normalized();
-    F.col(2) = F.col(0).cross(F.col(1));
-    return F;
-  };
-  return frame(u_target, v_target) * frame(u, v).transpose();
-}
-
-}  // namespace
 
 std::string palm_pose_problem(const std::vector<double>& palm_pose) {
   if (palm_pose.empty()) return {};
@@ -53,6 +37,7 @@ std::vector<std::string> HandSceneSpec::validate() const {
   scene.require(grasp_height_m == -1.0 || grasp_height_m > 0.0, "grasp_height_m", grasp_height_m,
                 "must be -1 (the centre of mass) or > 0");
   if (std::string why = palm_pose_problem(palm_pose); !why.empty()) problems.push_back(why);
+  if (palm_T_W_B && !palm_T_W_B->matrix().allFinite()) problems.push_back("the predicted palm pose is not finite");
   scene.non_negative("placement_margin_m", placement_margin_m);
   scene.non_negative("keep_out_radius_m", keep_out_radius_m);
   for (auto& p : std::move(scene).problems()) problems.push_back(p);
@@ -206,7 +191,11 @@ struct HandScene::Impl {
     for (const std::string& j : m.card.posture_joints) card_to_hand.push_back(hand->joint_index(j));
     const Eigen::VectorXd q_pre = to_hand_order(m.card.pre_grasp_posture_rad);
     hand->reset_joint_positions(q_pre);
-    initial_T_W_B = spec.palm_pose.empty() ? pregrasp_T_W_B(*hand) : palm_pose_T_W_B();
+    if (spec.palm_T_W_B) {
+      initial_T_W_B = *spec.palm_T_W_B;
+    } else {
+      initial_T_W_B = spec.palm_pose.empty() ? pregrasp_T_W_B(*hand) : palm_pose_T_W_B();
+    }
     // Rebuilt at the pre-grasp pose (the arm holds the wrist where it starts).
     hand.reset();
     s.T_W_B = initial_T_W_B;

@@ -29,9 +29,10 @@
 #include "engine/scene.h"
 #include "engine/world_settings.h"
 
-#include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -54,6 +55,8 @@ struct HandSceneSpec {
   /// B's origin relative to the target's resting centre of mass (world axes) and its
   /// orientation in the world, R = Rz(yaw) Ry(pitch) Rx(roll); empty = automatic.
   std::vector<double> palm_pose;
+  /// Overrides both: the palm frame B's world pose (a predicted pre-grasp, grasp/hand_pregrasp.h).
+  std::optional<Eigen::Isometry3d> palm_T_W_B;
   /// Other objects on the table, placed around the target (scene_placement.h).
   std::vector<ObjectSpec> others;
   double placement_margin_m = 0.01;    ///< least surface distance between placed objects

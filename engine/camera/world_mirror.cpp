@@ -5,6 +5,7 @@
 
 #include <LinearMath/btConvexHullComputer.h>
 
+#include <algorithm>
 #include <numbers>
 #include <stdexcept>
 #include <string>
@@ -101,18 +102,27 @@ void append_shape(const btCollisionShape& shape, const Eigen::Isometry3d& T, Ray
   }
 }
 
+const btCollisionObject& collision_object(const MultibodyWorld& world, BodyId body) {
+  const MultibodyWorld::Impl& w = world.internals();
+  const auto id = static_cast<std::size_t>(body.value);
+  if (body.value < 0 || id >= w.bodies.size() || w.bodies[id] == nullptr) {
+    throw std::invalid_argument("WorldMirror: no body " + std::to_string(body.value) + " in the world");
+  }
+  return *w.bodies[id];
+}
+
 }  // namespace
 
-WorldMirror::WorldMirror(const MultibodyWorld& world) : world_(world) {
+WorldMirror::WorldMirror(const MultibodyWorld& world) : WorldMirror(world, {}) {}
+
+WorldMirror::WorldMirror(const MultibodyWorld& world, std::span<const BodyId> leave_out) : world_(world) {
   const MultibodyWorld::Impl& w = world.internals();
   for (std::size_t id = 0; id < w.bodies.size(); ++id) {
-    const btCollisionObject* object = w.bodies[id];
-    if (object == nullptr) continue;
-    RayBodyGeometry g;
-    append_shape(*object->getCollisionShape(), Eigen::Isometry3d::Identity(), g);
-    const int ray = scene_.add_body(g);
-    scene_.set_pose(ray, to_eigen(object->getWorldTransform()));
-    bodies_.push_back(BodyId{static_cast<int>(id)});
+    const BodyId body{static_cast<int>(id)};
+    if (w.bodies[id] == nullptr || std::find(leave_out.begin(), leave_out.end(), body) != leave_out.end()) continue;
+    const int ray = scene_.add_body(collision_surface(world, body));
+    scene_.set_pose(ray, collision_pose_W(world, body));
+    bodies_.push_back(body);
   }
 }
 
@@ -134,6 +144,16 @@ int WorldMirror::ray_body_of(BodyId body) const {
     if (bodies_[i] == body) return static_cast<int>(i);
   }
   return RayScene::kNoBody;
+}
+
+RayBodyGeometry collision_surface(const MultibodyWorld& world, BodyId body) {
+  RayBodyGeometry g;
+  append_shape(*collision_object(world, body).getCollisionShape(), Eigen::Isometry3d::Identity(), g);
+  return g;
+}
+
+Eigen::Isometry3d collision_pose_W(const MultibodyWorld& world, BodyId body) {
+  return to_eigen(collision_object(world, body).getWorldTransform());
 }
 
 }  // namespace griplab::engine

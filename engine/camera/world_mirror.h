@@ -12,6 +12,7 @@
 #include "engine/robot/body_contact.h"
 #include "engine/robot/multibody_world.h"
 
+#include <span>
 #include <vector>
 
 namespace griplab::engine {
@@ -21,6 +22,8 @@ class WorldMirror final {
   /// Builds the mirror of every body in `world` now; throws std::invalid_argument naming a
   /// collision shape it cannot draw. `world` must outlive the mirror.
   explicit WorldMirror(const MultibodyWorld& world);
+  /// The same without the bodies in `leave_out` (a camera that must not see the hand).
+  WorldMirror(const MultibodyWorld& world, std::span<const BodyId> leave_out);
 
   /// Moves every ray body to its body's pose after the last step.
   void update();
@@ -35,5 +38,11 @@ class WorldMirror final {
   RayScene scene_;
   std::vector<BodyId> bodies_;  ///< by ray body
 };
+
+/// The surface the mirror draws for `body`, in the frame of its Bullet collision object (a
+/// rigid body's centre-of-mass frame, a link collider's frame); throws as the constructor does.
+[[nodiscard]] RayBodyGeometry collision_surface(const MultibodyWorld& world, BodyId body);
+/// The pose of that frame after the last step.
+[[nodiscard]] Eigen::Isometry3d collision_pose_W(const MultibodyWorld& world, BodyId body);
 
 }  // namespace griplab::engine
