@@ -3,6 +3,8 @@
 //
 // The label is the first that applies, in this order:
 //   invalid  - the simulation failed (NaN, explosion, tunnelling); `invalid_reason` says how,
+//   no_grasp - the grasp stage found no pre-grasp (nothing seen, every candidate colliding),
+//              so nothing was simulated; `invalid_reason` says why,
 //   damaged  - a fragile object's damage criterion was exceeded,
 //   slipped  - the object left the grasp, or slid more than the card's tolerance after the lift,
 //   held     - none of the above.
@@ -15,10 +17,10 @@
 
 namespace griplab::engine {
 
-enum class Outcome { held, slipped, damaged, invalid };
+enum class Outcome { held, slipped, damaged, invalid, no_grasp };
 
 [[nodiscard]] std::string_view to_string(Outcome outcome);
-/// Parses "held", "slipped", "damaged" or "invalid"; nullopt for anything else.
+/// Parses "held", "slipped", "damaged", "invalid" or "no_grasp"; nullopt for anything else.
 [[nodiscard]] std::optional<Outcome> outcome_from_string(std::string_view text);
 
 struct TrialMetrics {
@@ -33,13 +35,15 @@ struct TrialMetrics {
   double slip_mm = 0.0;         ///< largest object displacement relative to the hand after the lift
   double lift_mm = 0.0;         ///< object height gain at the end of the trial
   double sim_s = 0.0;           ///< simulated time
-  std::string invalid_reason;   ///< empty unless the simulation failed
+  std::string invalid_reason;   ///< empty unless the simulation failed or found no grasp
+  bool no_grasp = false;        ///< the grasp stage found no pre-grasp (invalid_reason: why)
   /// The protocol's own measures, in the order of its experiment's measure keys (a hand
   /// trial's hold checks, hand_trial.h); empty for protocols without any. NaN = not measured.
   std::vector<double> measures;
 };
 
-/// The single label of SPEC §3 from the metrics (invalid if `invalid_reason` is not empty).
+/// The single label of SPEC §3 from the metrics (invalid, or no_grasp, if `invalid_reason` is
+/// not empty).
 [[nodiscard]] Outcome classify(const TrialMetrics& metrics);
 
 }  // namespace griplab::engine

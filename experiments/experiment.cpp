@@ -145,6 +145,14 @@ std::vector<std::string> hand_scene_problems(const TrialSettings& t) {
   c.non_negative("keep_out_radius_m", t.keep_out_radius_m);
   std::vector<std::string> problems = std::move(c).problems();
   if (std::string why = engine::palm_pose_problem(t.palm_pose); !why.empty()) problems.push_back(why);
+  if (t.grasp_source == engine::GraspSource::card && t.palm_pose.empty()) {
+    problems.emplace_back("grasp.source = \"card\" needs scene.palm_pose (6 numbers)");
+  }
+  if (t.grasp_source != engine::GraspSource::card && !t.palm_pose.empty()) {
+    problems.emplace_back("scene.palm_pose is used only with grasp.source = \"card\"");
+  }
+  for (std::string& p : t.prediction.palm.validate()) problems.push_back(std::move(p));
+  for (std::string& p : t.prediction.camera.validate()) problems.push_back(std::move(p));
   return problems;
 }
 
@@ -248,6 +256,10 @@ void Experiment::resolve_hand_scene(const FlatConfig& cfg, const TrialSettings& 
     throw InputError(cfg.at("scene.grasp_centre").origin + ": scene.grasp_centre: the pinch gripper "
                      "grasps over the centre of mass; the choice is for articulated hands");
   }
+  if (t.grasp_source != engine::GraspSource::bounding_box && pinch) {
+    throw InputError(cfg.at("grasp.source").origin + ": grasp.source: the pinch gripper's grasp comes from "
+                     "the object's bounds; the other sources are for articulated hands (hand.card = leap_hand)");
+  }
   if (t.protocol.push.active() && pinch) {
     const auto push = cfg.find("protocol.push_N");
     throw InputError((push != cfg.end() ? push->second.origin + ": " : std::string()) +
@@ -257,6 +269,8 @@ void Experiment::resolve_hand_scene(const FlatConfig& cfg, const TrialSettings& 
   r.keep_out_radius_m = t.keep_out_radius_m;
   r.palm_pose = t.palm_pose;
   r.grasp_centre = t.grasp_centre;
+  r.grasp_source = t.grasp_source;
+  r.prediction = t.prediction;
 }
 
 std::vector<engine::ObjectSpec> Experiment::resolve_other_objects(const ConfigValue& value) const {
@@ -452,6 +466,8 @@ HandTrialInputs hand_trial_inputs(const ResolvedTrial& r) {
   h.scene.keep_out_radius_m = r.keep_out_radius_m;
   h.scene.palm_pose = r.palm_pose;
   h.scene.grasp_centre = r.grasp_centre;
+  h.grasp_source = r.grasp_source;
+  h.prediction = r.prediction;
   h.scene.placement_seed = engine::splitmix64(r.inputs.seed ^ kPlacementStream);
   h.protocol = r.inputs.protocol;
   h.sensors = r.inputs.sensors;

@@ -298,7 +298,22 @@ void HandLift::finish() {
 engine::TrialMetrics run_hand_trial(const HandTrialInputs& in, const HandTraceSink& trace,
                                     TrialTiming* timing) {
   require_valid(in.protocol, in.sensors, in.scene.world.time_step_s);
-  HandLift trial(in, trace);
+  if (in.grasp_source != engine::GraspSource::prediction && in.grasp_source != engine::GraspSource::oracle) {
+    HandLift trial(in, trace);
+    return trial.run(timing);
+  }
+  const bool oracle = in.grasp_source == engine::GraspSource::oracle;
+  const engine::HandPregrasp pregrasp =
+      engine::predict_hand_pregrasp(in.scene, in.prediction, oracle, camera_noise_seed(in.seed));
+  if (!pregrasp.T_W_B) {
+    engine::TrialMetrics m;
+    m.no_grasp = true;
+    m.invalid_reason = "no grasp: " + pregrasp.no_grasp_reason;
+    return m;
+  }
+  HandTrialInputs placed = in;
+  placed.scene.palm_T_W_B = pregrasp.T_W_B;
+  HandLift trial(placed, trace);
   return trial.run(timing);
 }
 

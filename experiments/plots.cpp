@@ -122,11 +122,12 @@ std::optional<Figure> success_figure(const SweepSummary& summary, const RunConte
 Figure outcome_figure(const SweepSummary& summary, const RunContext& context) {
   Figure figure;
   figure.name = "outcomes";
-  figure.data = header(summary, context) + "# columns: group, held, slipped, damaged, invalid\n";
+  figure.data = header(summary, context) + "# columns: group, held, slipped, damaged, invalid, no_grasp\n";
   for (const GroupSummary& g : summary.groups) {
     figure.data += data_label(series_label(g, summary.meta, g.swept.size())) + " " +
                    std::to_string(g.held) + " " + std::to_string(g.slipped) + " " +
-                   std::to_string(g.damaged) + " " + std::to_string(g.invalid) + "\n";
+                   std::to_string(g.damaged) + " " + std::to_string(g.invalid) + " " +
+                   std::to_string(g.no_grasp) + "\n";
   }
   const std::string data = gnuplot_string(figure.name + ".dat");
   std::string plot;
@@ -136,7 +137,8 @@ Figure outcome_figure(const SweepSummary& summary, const RunContext& context) {
     plot = "plot " + data + " using 2:xtic(1) title \"held\" linecolor rgb \"#2ca02c\", \\\n" +
            "     '' using 3 title \"slipped\" linecolor rgb \"#ff7f0e\", \\\n" +
            "     '' using 4 title \"damaged\" linecolor rgb \"#d62728\", \\\n" +
-           "     '' using 5 title \"invalid\" linecolor rgb \"#7f7f7f\"\n";
+           "     '' using 5 title \"invalid\" linecolor rgb \"#7f7f7f\", \\\n" +
+           "     '' using 6 title \"no grasp\" linecolor rgb \"#9467bd\"\n";
   }
   figure.script = header(summary, context) + "set title " +
                   gnuplot_string(summary.meta.experiment + ": outcomes per group") + "\n" +

@@ -326,8 +326,9 @@ SweepSummary summarize(const ResultStore& store) {
       case engine::Outcome::slipped: ++g.slipped; break;
       case engine::Outcome::damaged: ++g.damaged; break;
       case engine::Outcome::invalid: ++g.invalid; break;
+      case engine::Outcome::no_grasp: ++g.no_grasp; break;
     }
-    if (row.outcome == engine::Outcome::invalid) return;
+    if (row.outcome == engine::Outcome::invalid || row.outcome == engine::Outcome::no_grasp) return;
     for (std::size_t i = 0; i < kMetricNames.size(); ++i) g.metrics[i].add(metric_value(row.metrics, i));
     g.measures.resize(row.metrics.measures.size());
     for (std::size_t i = 0; i < g.measures.size(); ++i) {
@@ -350,7 +351,7 @@ void write_summary_json(const SweepSummary& summary, const RunContext& context,
     group["key"] = key_json(g, summary.meta, /*with_policy=*/true);
     group["trials"] = g.trials;
     group["outcomes"] = {{"held", g.held}, {"slipped", g.slipped}, {"damaged", g.damaged},
-                         {"invalid", g.invalid}};
+                         {"invalid", g.invalid}, {"no_grasp", g.no_grasp}};
     group["success_rate"] = g.success_rate();
     group["success_ci95"] = interval_json(g.success_ci95());
     Json metrics = Json::object();
@@ -394,6 +395,13 @@ void write_summary_markdown(const SweepSummary& summary, const RunContext& conte
          std::to_string(meta.trial_count) + " trials. Success = held / trials (invalid trials "
          "count as failures), with its 95 % Wilson score interval; metrics exclude invalid "
          "trials.\n";
+  // The "no grasp" column only where a grasp stage could find none.
+  const bool any_no_grasp = std::any_of(summary.groups.begin(), summary.groups.end(),
+                                        [](const GroupSummary& g) { return g.no_grasp > 0; });
+  if (any_no_grasp) {
+    out += "A no-grasp trial (its grasp stage found no pre-grasp: trials.csv's invalid_reason says why) "
+           "counts as a failure and has no metrics.\n";
+  }
   if (summary.trials_without_group > 0) {
     out += "\n**" + std::to_string(summary.trials_without_group) +
            " trials threw an exception before producing a result** and belong to no group; "
@@ -408,10 +416,9 @@ void write_summary_markdown(const SweepSummary& summary, const RunContext& conte
     out += "\n## Object `" + object + "`\n\n";
     std::vector<std::string> columns = {"policy"};
     for (const std::string& key : meta.swept_keys) columns.push_back(cell(key));
-    for (const char* c : {"trials", "held", "slipped", "damaged", "invalid",
-                          "success [95 % CI]", "mean peak grip (N)"}) {
-      columns.emplace_back(c);
-    }
+    for (const char* c : {"trials", "held", "slipped", "damaged", "invalid"}) columns.emplace_back(c);
+    if (any_no_grasp) columns.emplace_back("no grasp");
+    for (const char* c : {"success [95 % CI]", "mean peak grip (N)"}) columns.emplace_back(c);
     for (const std::string& key : meta.measure_keys) columns.push_back("max " + cell(key));
     append_table_header(out, columns);
     for (const GroupSummary& g : summary.groups) {
@@ -421,6 +428,7 @@ void write_summary_markdown(const SweepSummary& summary, const RunContext& conte
       for (const std::uint64_t n : {g.trials, g.held, g.slipped, g.damaged, g.invalid}) {
         cells.push_back(std::to_string(n));
       }
+      if (any_no_grasp) cells.push_back(std::to_string(g.no_grasp));
       cells.push_back(rate_with_ci(g.success_rate(), g.success_ci95()));
       const double peak = g.metrics[0].mean();
       cells.push_back(std::isnan(peak) ? "–" : format("%.3f", peak));

@@ -90,7 +90,8 @@ struct GroupSummary {
   std::uint64_t slipped = 0;
   std::uint64_t damaged = 0;
   std::uint64_t invalid = 0;
-  std::array<RunningStats, kMetricNames.size()> metrics;  ///< over the non-invalid trials
+  std::uint64_t no_grasp = 0;  ///< the grasp stage found no pre-grasp (nothing simulated)
+  std::array<RunningStats, kMetricNames.size()> metrics;  ///< over the simulated, valid trials
   std::vector<RunningStats> measures;  ///< per StoreMeta::measure_keys, over the trials measuring it
 
   /// held / trials (NaN without trials).

@@ -359,6 +359,7 @@ struct ResultStore::Impl {
                                " has unknown outcome \"" + outcome + "\"");
     }
     row.outcome = *parsed;
+    row.metrics.no_grasp = row.outcome == engine::Outcome::no_grasp;
     m.slipped = sqlite3_column_int(s, 6) != 0;
     m.damaged = sqlite3_column_int(s, 7) != 0;
     m.peak_grip_N = column_number(s, 8);

@@ -5,6 +5,7 @@
 // echoing. Policy and force-controller parameters have their own tables in policies/.
 
 #include "engine/field_check.h"
+#include "engine/grasp/hand_pregrasp.h"
 #include "engine/pinch_scene.h"
 #include "experiments/pinch_trial.h"
 
@@ -57,6 +58,8 @@ struct TrialSettings {
   double keep_out_radius_m = 0.12;
   std::vector<double> palm_pose;  ///< articulated hands: the pre-grasp's palm pose override
   engine::GraspCentre grasp_centre = engine::GraspCentre::centre_of_mass;
+  engine::GraspSource grasp_source = engine::GraspSource::bounding_box;
+  engine::HandPredictionSettings prediction;  ///< grasp.source = prediction or oracle
   std::string policy = "open_loop";
   std::string force_controller = "ideal";
 };
@@ -140,6 +143,23 @@ void visit_trial_fields(V& v, TrialSettings& t) {
   v.choice("scene.grasp_centre", t.grasp_centre, {"", "", "articulated hands: the automatic grasp over the centre of mass or the bounding box's centre"},
            {std::pair{"centre_of_mass", engine::GraspCentre::centre_of_mass},
             std::pair{"bounds", engine::GraspCentre::bounds}});
+  v.choice("grasp.source", t.grasp_source, {"", "", "articulated hands: where the pre-grasp comes from (bounding box, scene.palm_pose, camera prediction, full-knowledge oracle)"},
+           {std::pair{"bounding_box", engine::GraspSource::bounding_box}, std::pair{"card", engine::GraspSource::card},
+            std::pair{"prediction", engine::GraspSource::prediction}, std::pair{"oracle", engine::GraspSource::oracle}});
+  engine::PalmGraspSettings& g = t.prediction.palm;
+  v("grasp.margin_m", g.margin_m, {"m", "[0, 0.05]", "least clearance of the pre-grasp hand from table and object (FCL)"});
+  v("grasp.directions", g.directions, {"1", "[2, 360]", "grasp-axis directions over a full turn"});
+  v("grasp.tilts_rad", g.tilts_rad, {"rad", "1-16 angles within +-1.2", "hand turns about the grasp axis from palm-down (approach directions)"});
+  v("grasp.lifts_m", g.lifts_m, {"m", "1-16 heights within +-0.2", "grasp centre heights above the estimated centre of mass (stand-offs)"});
+  v("grasp.com_weight", g.com_weight, {"1", "[0, 100]", "score penalty on the grasp axis's distance from the estimated centre of mass, per opening"});
+  v("grasp.tilt_weight", g.tilt_weight, {"1", "[0, 100]", "score penalty per 0.35 rad of tilt"});
+  engine::CameraView& cam = t.prediction.camera;
+  v("camera.distance_m", cam.distance_m, {"m", "[0.5, 3.86]", "grasp prediction: camera distance from its aim point"});
+  v("camera.elevation_rad", cam.elevation_rad, {"rad", "[0.1, pi/2]", "grasp prediction: camera height angle above the table"});
+  v("camera.azimuth_rad", cam.azimuth_rad, {"rad", "within +-4 pi", "grasp prediction: camera direction about world z from +x"});
+  v("camera.aim_x_m", cam.aim_W.x(), {"m", "within +-1", "grasp prediction: aim point on the table, world x (the target rests at 0)"});
+  v("camera.aim_y_m", cam.aim_W.y(), {"m", "within +-1", "grasp prediction: aim point on the table, world y"});
+  v("camera.noise", cam.noise, {"", "true or false", "grasp prediction: the depth noise model (camera/depth_noise.h)"});
   v("scene.other_objects", t.other_objects, {"", "object card names, comma-separated", "articulated hands: other objects placed on the table around the target; \"\" = none"});
   v("scene.placement_margin_m", t.placement_margin_m, {"m", ">= 0", "least surface distance (FCL) between the placed objects"});
   v("scene.keep_out_radius_m", t.keep_out_radius_m, {"m", ">= 0", "no other object within this horizontal distance of the target's axis (room for the hand)"});

@@ -125,8 +125,8 @@ TrialRow decode_trial_row(ByteReader& in) {
     p.text = in.text();
   }
   const std::uint8_t outcome = in.u8();
-  if (outcome > static_cast<std::uint8_t>(engine::Outcome::invalid)) {
-    throw CodecError("trial row codec: outcome " + std::to_string(outcome) + ", expected 0-3");
+  if (outcome > static_cast<std::uint8_t>(engine::Outcome::no_grasp)) {
+    throw CodecError("trial row codec: outcome " + std::to_string(outcome) + ", expected 0-4");
   }
   row.outcome = static_cast<engine::Outcome>(outcome);
   engine::TrialMetrics& m = row.metrics;
@@ -139,6 +139,7 @@ TrialRow decode_trial_row(ByteReader& in) {
   m.lift_mm = in.f64();
   m.sim_s = in.f64();
   m.invalid_reason = in.text();
+  m.no_grasp = row.outcome == engine::Outcome::no_grasp;
   row.wall_s = in.f64();
   const std::uint64_t measures = in.u64();
   if (measures > in.remaining() / 8) {

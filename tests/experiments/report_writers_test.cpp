@@ -283,7 +283,7 @@ TEST(SummaryJson, StructureAndNumbers) {
   const nlohmann::json& g0 = groups[0];
   EXPECT_EQ(g0["key"], (nlohmann::json{{"object", "tomato"}, {"policy", "lgc"}, {"policy.K_L", 1.0}}));
   EXPECT_EQ(g0["trials"], 10);
-  EXPECT_EQ(g0["outcomes"], (nlohmann::json{{"held", 7}, {"slipped", 2}, {"damaged", 0}, {"invalid", 1}}));
+  EXPECT_EQ(g0["outcomes"], (nlohmann::json{{"held", 7}, {"slipped", 2}, {"damaged", 0}, {"invalid", 1}, {"no_grasp", 0}}));
   EXPECT_NEAR(g0["success_rate"].get<double>(), 0.7, kExact);  // invalid counts as failure
   const Interval ci = wilson_interval(7, 10);
   EXPECT_NEAR(g0["success_ci95"][0].get<double>(), ci.lo, kExact);
@@ -371,6 +371,33 @@ TEST(SummaryMarkdown, TablesPerObjectAndComparisons) {
   EXPECT_NE(text.find("## Policy comparisons"), std::string::npos);
   EXPECT_NE(text.find("| tomato | 1 | lgc | open_loop | 70.0 % | 30.0 % | +40.0 pp"), std::string::npos) << text;
   EXPECT_NE(text.find("1 trials threw"), std::string::npos);
+  EXPECT_EQ(text.find("no grasp"), std::string::npos) << "the column only where a grasp stage found none";
+}
+
+TEST(SummaryMarkdown, NoGraspTrialsHaveTheirColumnCountAsFailuresAndHaveNoMetrics) {
+  TempDir dir;
+  ResultStore store = ResultStore::create(dir.path() / ResultStore::kFileName, test_meta());
+  for (std::uint64_t t = 0; t < 4; ++t) {
+    TrialRow row = make_row(t, 0, "mug", "lgc", 1.0, t < 3 ? Outcome::held : Outcome::no_grasp);
+    if (t == 3) {
+      row.metrics.peak_grip_N = 1e6;  // not a measurement: must not reach the mean
+      row.metrics.no_grasp = true;
+      row.metrics.invalid_reason = "no grasp: every candidate collides";
+    }
+    store.insert(row);
+  }
+  store.commit();
+  const SweepSummary summary = summarize(store);
+  ASSERT_EQ(summary.groups.size(), 1u);
+  EXPECT_EQ(summary.groups[0].no_grasp, 1u);
+  EXPECT_EQ(summary.groups[0].held, 3u);
+  EXPECT_DOUBLE_EQ(summary.groups[0].success_rate(), 0.75);
+  EXPECT_EQ(summary.groups[0].metrics[0].count(), 3u);
+  const fs::path file = dir.path() / "summary.md";
+  write_summary_markdown(summary, make_run_context(11, test_meta().experiment_text), file);
+  const std::string text = read_file(file);
+  EXPECT_NE(text.find("| invalid | no grasp | success"), std::string::npos) << text;
+  EXPECT_NE(text.find("| 4 | 3 | 0 | 0 | 0 | 1 | 75.0 %"), std::string::npos) << text;
 }
 
 }  // namespace

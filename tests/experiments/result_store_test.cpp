@@ -89,6 +89,7 @@ void expect_same_row(const TrialRow& a, const TrialRow& b) {
   EXPECT_TRUE(same_bits(x.sim_s, y.sim_s));
   EXPECT_TRUE(same_bits(a.wall_s, b.wall_s));
   EXPECT_EQ(x.invalid_reason, y.invalid_reason);
+  EXPECT_EQ(x.no_grasp, y.no_grasp);
   ASSERT_EQ(x.measures.size(), y.measures.size());
   for (std::size_t i = 0; i < x.measures.size(); ++i) EXPECT_TRUE(same_bits(x.measures[i], y.measures[i]));
 }
@@ -100,6 +101,9 @@ TEST(ResultStore, RowsRoundTripBitForBit) {
   for (const std::uint64_t trial : {4u, 1u, 7u, 10u}) rows.push_back(test_row(trial));
   rows[2].outcome = engine::Outcome::invalid;
   rows[2].metrics.invalid_reason = "NaN in contact force\nat step 12";
+  rows[3].outcome = engine::Outcome::no_grasp;
+  rows[3].metrics.no_grasp = true;
+  rows[3].metrics.invalid_reason = "no grasp: the camera saw 0 points of the object";
   {
     ResultStore store = ResultStore::create(file, test_meta());
     for (const TrialRow& row : rows) store.insert(row);

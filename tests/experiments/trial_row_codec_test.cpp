@@ -81,6 +81,18 @@ TEST(TrialRowCodec, DefaultRowRoundTrips) {
   EXPECT_EQ(encode_trial_row(b), encode_trial_row(TrialRow{}));
 }
 
+TEST(TrialRowCodec, NoGraspRoundTripsWithItsReason) {
+  TrialRow a;
+  a.outcome = engine::Outcome::no_grasp;
+  a.metrics.no_grasp = true;
+  a.metrics.invalid_reason = "no grasp: the camera saw 0 points of the object";
+  const TrialRow b = decode_trial_row(encode_trial_row(a));
+  EXPECT_EQ(b.outcome, engine::Outcome::no_grasp);
+  EXPECT_TRUE(b.metrics.no_grasp);
+  EXPECT_EQ(b.metrics.invalid_reason, a.metrics.invalid_reason);
+  EXPECT_EQ(engine::classify(b.metrics), engine::Outcome::no_grasp);
+}
+
 TEST(TrialRowCodec, IntegersAreLittleEndian) {
   ByteWriter out;
   out.u64(0x0102030405060708ULL);
@@ -123,7 +135,7 @@ TEST(TrialRowCodec, BadVersionOutcomeOrBoolIsAnError) {
   bad[0] = 1;  // version 1 had no measures
   EXPECT_THROW((void)decode_trial_row(bad), CodecError);
   bad = good;
-  bad[kOutcome] = 4;
+  bad[kOutcome] = 5;  // 0-4 are the outcomes, held to no_grasp
   EXPECT_THROW((void)decode_trial_row(bad), CodecError);
   bad = good;
   bad[kOutcome + 1] = 2;

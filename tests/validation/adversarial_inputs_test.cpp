@@ -189,6 +189,19 @@ TEST_F(AdversarialInputs, NumbersAndSizes) {
   std::cout << "[adversarial] number and size cases refused: " << cases_ << "\n";
 }
 
+TEST_F(AdversarialInputs, GraspSourcesAndTheirSettings) {
+  expect_refused({"check", "critical_mu", "--set", "grasp.source=prediction"}, "grasp.source");
+  expect_refused({"check", "leap_static_hold", "--set", "grasp.source=card"}, "scene.palm_pose");
+  expect_refused({"check", "leap_static_hold", "--set", "scene.palm_pose=[0, 0, 0.1, 0, 0, 0]"}, "grasp.source");
+  expect_refused({"check", "leap_static_hold", "--set", "grasp.source=camera"}, "grasp.source");
+  expect_refused({"check", "grasp_prediction", "--set", "camera.distance_m=0.2"}, "camera.distance_m = 0.2");
+  expect_refused({"check", "grasp_prediction", "--set", "camera.elevation_rad=-1"}, "camera.elevation_rad = -1");
+  expect_refused({"check", "grasp_prediction", "--set", "grasp.directions=1"}, "grasp.directions = 1");
+  expect_refused({"check", "grasp_prediction", "--set", "grasp.directions=100000000"}, "grasp.directions");
+  expect_refused({"check", "grasp_prediction", "--set", "grasp.tilts_rad=[]"}, "grasp.tilts_rad");
+  expect_refused({"check", "grasp_prediction", "--set", "grasp.margin_m=1"}, "grasp.margin_m = 1");
+}
+
 TEST_F(AdversarialInputs, FilesAndTheCommandLine) {
   expect_refused({"check", write("empty.toml", "").string()}, "empty.toml");
   expect_refused({"check", dir_.string()}, dir_.filename().string());

@@ -131,3 +131,33 @@ TEST(HandLift, PalmPoseOverridePlacesThePalm) {
 
 }  // namespace
 }  // namespace griplab::experiments
+
+namespace griplab::experiments {
+namespace {
+
+// grasp.source = prediction: the trial starts from the predicted palm pose and lifts the cube
+// (5 cm, 50 g, mu 0.8: well inside the Coulomb bound); an object wider than the hand's opening
+// ends the trial as no_grasp with the reason, before anything is simulated.
+TEST(HandLift, APredictedPregraspIsWhereTheTrialStartsAndNoPregraspIsNoGrasp) {
+  HandTrialInputs in = cube_lift(0.05, 0.8);
+  in.grasp_source = engine::GraspSource::prediction;
+  const engine::HandPregrasp predicted =
+      engine::predict_hand_pregrasp(in.scene, in.prediction, false, camera_noise_seed(in.seed));
+  ASSERT_TRUE(predicted.T_W_B) << predicted.no_grasp_reason;
+  Eigen::Vector3d first_hand_p_W = Eigen::Vector3d::Constant(NAN);
+  const engine::TrialMetrics m = run_hand_trial(in, [&](const HandTraceSample& s) {
+    if (std::isnan(first_hand_p_W.x())) first_hand_p_W = s.hand_p_W;
+  });
+  EXPECT_LT((first_hand_p_W - predicted.T_W_B->translation()).norm(), 1e-3) << "the arm holds the predicted pose";
+  EXPECT_EQ(engine::classify(m), engine::Outcome::held) << m.invalid_reason;
+  EXPECT_GT(m.lift_mm, 40.0);
+
+  in.scene.object.size_m = Eigen::Vector3d(0.2, 0.2, 0.05);
+  const engine::TrialMetrics wide = run_hand_trial(in);
+  EXPECT_EQ(engine::classify(wide), engine::Outcome::no_grasp);
+  EXPECT_NE(wide.invalid_reason.find("wider than the hand's pre-grasp opening"), std::string::npos) << wide.invalid_reason;
+  EXPECT_EQ(wide.sim_s, 0.0);
+}
+
+}  // namespace
+}  // namespace griplab::experiments
