@@ -452,8 +452,6 @@ ResolvedTrial Experiment::resolve_at(std::uint64_t trial, const DrawEnd& end) co
   return r;
 }
 
-namespace {
-
 HandTrialInputs hand_trial_inputs(const ResolvedTrial& r) {
   HandTrialInputs h;
   h.scene.world = r.inputs.scene.world;
@@ -477,7 +475,6 @@ HandTrialInputs hand_trial_inputs(const ResolvedTrial& r) {
   return h;
 }
 
-}  // namespace
 
 TrialRow Experiment::run(std::uint64_t trial) const { return run_traced(trial, {}); }
 

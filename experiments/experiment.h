@@ -53,6 +53,9 @@ struct ResolvedTrial {
   std::uint64_t group = 0;
 };
 
+/// The inputs of an articulated-hand trial from its resolved settings.
+[[nodiscard]] HandTrialInputs hand_trial_inputs(const ResolvedTrial& r);
+
 class Experiment final : public TrialSource {
  public:
   /// Checks every group's resolved settings (no world is built). Throws InputError.

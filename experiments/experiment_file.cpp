@@ -6,6 +6,7 @@
 #include <toml++/toml.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -223,49 +224,86 @@ void collect_sweep(const std::filesystem::path& file, const toml::table& table,
 }
 
 constexpr const char* kTraceTrialsKey = "report.trace_trials";
+constexpr const char* kSnapshotTrialsKey = "report.snapshot_trials";
 
-/// Appends trial index `value` (written as `text`) to `trials`; refuses a negative or
+/// One of the [report] lists of trial indices, while a file and its overrides are read.
+struct TrialList {
+  const char* key;
+  const char* unused;  ///< what a dropped list is not: "traced", "drawn"
+  std::vector<std::uint64_t>& trials;
+  std::string& dropped;
+  std::string origin;
+  bool set = false;  ///< by --set
+};
+
+/// Appends trial index `value` (written as `text`) to `list`; refuses a negative or
 /// fractional index and one listed twice. The range is checked once the sweep is known.
-void add_trace_trial(std::vector<std::uint64_t>& trials, double value, const std::string& text,
-                     const std::string& origin) {
+void add_trial_index(TrialList& list, double value, const std::string& text, const std::string& origin) {
   if (!(value >= 0.0 && value == std::floor(value) && value < 9e15)) {
-    fail(origin, kTraceTrialsKey, text + ": expected a trial index (an integer >= 0)");
+    fail(origin, list.key, text + ": expected a trial index (an integer >= 0)");
   }
   const auto trial = static_cast<std::uint64_t>(value);
-  if (std::find(trials.begin(), trials.end(), trial) != trials.end()) {
-    fail(origin, kTraceTrialsKey, text + ": listed twice");
+  if (std::find(list.trials.begin(), list.trials.end(), trial) != list.trials.end()) {
+    fail(origin, list.key, text + ": listed twice");
   }
-  trials.push_back(trial);
+  list.trials.push_back(trial);
 }
 
-/// report.trace_trials = [i, j, ...] from the file: a list of integers.
-std::vector<std::uint64_t> trace_trials_of(const std::filesystem::path& file,
-                                           const toml::node& node) {
-  const toml::array* list = node.as_array();
-  if (!list) {
-    fail(where(file, node), kTraceTrialsKey, "expected a list of trial indices, e.g. [0, 12]");
-  }
-  std::vector<std::uint64_t> trials;
-  for (const toml::node& item : *list) {
+/// `list` = [i, j, ...] from the file: a list of integers.
+void read_trial_list(const std::filesystem::path& file, const toml::node& node, TrialList& list) {
+  const toml::array* items = node.as_array();
+  if (!items) fail(where(file, node), list.key, "expected a list of trial indices, e.g. [0, 12]");
+  list.trials.clear();
+  list.origin = where(file, node);
+  for (const toml::node& item : *items) {
     std::ostringstream text;
     item.visit([&](const auto& n) { text << n; });
     const toml::value<std::int64_t>* index = item.as_integer();
-    add_trace_trial(trials, index ? static_cast<double>(index->get()) : -1.0, text.str(),
-                    where(file, item));
+    add_trial_index(list, index ? static_cast<double>(index->get()) : -1.0, text.str(), where(file, item));
   }
-  return trials;
 }
 
-/// Every trace trial must be a trial of `e` (0 <= index < trial_count()).
-void check_trace_trials_in_range(const ExperimentFile& e, const std::string& origin) {
-  for (const std::uint64_t t : e.trace_trials) {
+/// `list` = the value of a --set.
+void set_trial_list(const ConfigValue& v, TrialList& list) {
+  std::vector<double> values;
+  if (const auto* numbers = std::get_if<std::vector<double>>(&v.value)) {
+    values = *numbers;
+  } else if (v.is_number()) {
+    values = {std::get<double>(v.value)};
+  } else {
+    fail("--set", list.key, v.to_text() + ": expected a list of trial indices, e.g. [0, 12]");
+  }
+  list.trials.clear();
+  for (const double x : values) add_trial_index(list, x, format_number(x), "--set");
+  list.origin = "--set";
+  list.set = true;
+}
+
+/// Every listed trial must be a trial of `e` (0 <= index < trial_count()).
+void check_trials_in_range(const ExperimentFile& e, const TrialList& list) {
+  for (const std::uint64_t t : list.trials) {
     if (t < e.trial_count()) continue;
-    fail(origin, kTraceTrialsKey,
+    fail(list.origin, list.key,
          std::to_string(t) + ": no such trial; the experiment has " +
              std::to_string(e.trial_count()) + " trials (" + std::to_string(e.group_count()) +
              " groups x " + std::to_string(e.trials_per_group) + "), numbered 0 to " +
              std::to_string(e.trial_count() - 1));
   }
+}
+
+/// Trial t is trial t % trials_per_group of group t / trials_per_group: once the grid or the
+/// trials per group change, the file's indices would name other trials, so they are dropped
+/// (with a line for the user) unless --set gave the list anew.
+void drop_renumbered(const ExperimentFile& e, std::uint64_t file_groups, std::uint64_t file_trials_per_group,
+                     TrialList& list) {
+  if (list.set || list.trials.empty()) return;
+  if (e.group_count() == file_groups && e.trials_per_group == file_trials_per_group) return;
+  list.dropped = list.origin + ": " + list.key + " = [" + index_list_text(list.trials) + "]" +
+                 " not " + list.unused + ": --trials or --set changed the numbering of the trials (" +
+                 std::to_string(e.group_count()) + " groups x " + std::to_string(e.trials_per_group) +
+                 ", the file has " + std::to_string(file_groups) + " x " + std::to_string(file_trials_per_group) +
+                 "); choose others with --set " + list.key + "=[...]";
+  list.trials.clear();
 }
 
 }  // namespace
@@ -329,6 +367,8 @@ std::vector<KeyInfo> experiment_file_keys() {
       {"report.key", "\"\"", "", "a [sweep] key", "the swept key the paper table is laid out by"},
       {"report.trace_trials", "[]", "", "trial indices < trial count",
        "trials traced after an unsharded run (trace CSV and figure)"},
+      {"report.snapshot_trials", "[]", "", "trial indices < trial count",
+       "articulated hands: trials drawn after an unsharded run (PNG pictures of its stages)"},
   };
 }
 
@@ -363,7 +403,14 @@ ExperimentFile load_experiment(const std::filesystem::path& path,
   ExperimentFile e;
   e.path = path;
   e.name = path.stem().string();
-  std::string trace_trials_origin;
+  std::array<TrialList, 2> lists = {TrialList{kTraceTrialsKey, "traced", e.trace_trials, e.trace_trials_dropped},
+                                     TrialList{kSnapshotTrialsKey, "drawn", e.snapshot_trials, e.snapshot_trials_dropped}};
+  const auto list_named = [&](const std::string& key) -> TrialList* {
+    for (TrialList& l : lists) {
+      if (key == l.key) return &l;
+    }
+    return nullptr;
+  };
   {
     std::ifstream in(path);
     std::ostringstream os;
@@ -399,9 +446,8 @@ ExperimentFile load_experiment(const std::filesystem::path& path,
       if (!t) fail(where(path, node), "report", "expected a table");
       for (const auto& [rk, rn] : *t) {
         const std::string key = "report." + std::string(rk.str());
-        if (key == kTraceTrialsKey) {
-          e.trace_trials = trace_trials_of(path, rn);
-          trace_trials_origin = where(path, rn);
+        if (TrialList* list = list_named(key)) {
+          read_trial_list(path, rn, *list);
           continue;
         }
         const auto text = rn.value<std::string>();
@@ -415,7 +461,7 @@ ExperimentFile load_experiment(const std::filesystem::path& path,
         } else if (key == "report.key") {
           e.report_key = *text;
         } else {
-          fail(where(path, rn), key, "unknown key (valid: table, key, trace_trials)");
+          fail(where(path, rn), key, "unknown key (valid: table, key, trace_trials, snapshot_trials)");
         }
       }
     } else if (section == "sweep") {
@@ -438,10 +484,9 @@ ExperimentFile load_experiment(const std::filesystem::path& path,
   }
 
   check_sizes(e);
-  check_trace_trials_in_range(e, trace_trials_origin);
+  for (const TrialList& list : lists) check_trials_in_range(e, list);
   const std::uint64_t file_groups = e.group_count();
   const std::uint64_t file_trials_per_group = e.trials_per_group;
-  bool trace_trials_set = false;
 
   // --set KEY=VALUE: the one value replaces a fixed, swept or random key.
   if (!overrides.empty()) e.text += "\n# --set overrides\n";
@@ -461,20 +506,8 @@ ExperimentFile load_experiment(const std::filesystem::path& path,
                          (is_seed ? "0" : "1") + " to 18446744073709551615");
       }
       *field = *n;
-    } else if (key == kTraceTrialsKey) {
-      const std::string origin = "--set";
-      std::vector<double> values;
-      if (const auto* list = std::get_if<std::vector<double>>(&v.value)) {
-        values = *list;
-      } else if (v.is_number()) {
-        values = {std::get<double>(v.value)};
-      } else {
-        fail(origin, key, v.to_text() + ": expected a list of trial indices, e.g. [0, 12]");
-      }
-      e.trace_trials.clear();
-      for (const double x : values) add_trace_trial(e.trace_trials, x, format_number(x), origin);
-      trace_trials_origin = origin;
-      trace_trials_set = true;
+    } else if (TrialList* list = list_named(key)) {
+      set_trial_list(v, *list);
     } else {
       if (key.ends_with(".mesh") && v.is_text()) {
         v.value = std::filesystem::absolute(std::get<std::string>(v.value)).lexically_normal().string();
@@ -495,21 +528,11 @@ ExperimentFile load_experiment(const std::filesystem::path& path,
     }
     e.text += key + " = " + v.to_text() + "\n";
   }
-  // Trial t is trial t % trials_per_group of group t / trials_per_group: once the grid or the
-  // trials per group change, the file's indices would name other trials.
-  if (!trace_trials_set && !e.trace_trials.empty() &&
-      (e.group_count() != file_groups || e.trials_per_group != file_trials_per_group)) {
-    e.trace_trials_dropped =
-        trace_trials_origin + ": report.trace_trials = " + "[" + index_list_text(e.trace_trials) + "]" +
-        " not traced: --trials or --set changed the numbering of the trials (" +
-        std::to_string(e.group_count()) + " groups x " + std::to_string(e.trials_per_group) +
-        ", the file has " + std::to_string(file_groups) + " x " +
-        std::to_string(file_trials_per_group) +
-        "); choose others with --set report.trace_trials=[...]";
-    e.trace_trials.clear();
-  }
   check_sizes(e);
-  check_trace_trials_in_range(e, trace_trials_origin);
+  for (TrialList& list : lists) {
+    drop_renumbered(e, file_groups, file_trials_per_group, list);
+    check_trials_in_range(e, list);
+  }
   // A --set that fixed the report's axis leaves nothing to lay the paper table out by.
   if (e.report_table != PaperTable::none && !swept(e.report_key)) e.report_table = PaperTable::none;
   return e;

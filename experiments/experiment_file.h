@@ -71,6 +71,10 @@ struct ExperimentFile {
   /// --trials or --set changed how the trials are numbered, so that the indices would name
   /// other trials; a `--set report.trace_trials=[...]` chooses trials of the new numbering.
   std::string trace_trials_dropped;
+  /// Trial indices drawn after an unsharded run (experiments/snapshot.h, stage snapshots),
+  /// checked and dropped as trace_trials are.
+  std::vector<std::uint64_t> snapshot_trials;
+  std::string snapshot_trials_dropped;
 
   [[nodiscard]] std::uint64_t group_count() const;
   [[nodiscard]] std::uint64_t trial_count() const { return group_count() * trials_per_group; }

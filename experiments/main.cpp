@@ -99,20 +99,26 @@ void append_paper_table(const Experiment& e, const std::filesystem::path& out_di
   write_file_atomically(out_dir / "summary.md", text.str());
 }
 
+/// Whether a [report] list of trials to revisit after a run (`key`: trace_trials,
+/// snapshot_trials) is due now: listed, the run finished and unsharded. Says why not, and
+/// passes on the line of a list that --set renumbered away; `redo` is the command that does
+/// it by hand.
+bool after_run_due(const std::vector<std::uint64_t>& trials, const std::string& dropped, const char* key,
+                   const std::string& redo, const RunOptions& o, const RunSummary& s) {
+  if (!dropped.empty() && !o.quiet) std::cerr << "griplab: " << dropped << "\n";
+  if (trials.empty() || s.interrupted) return false;
+  if (o.shard_count == 1) return true;
+  if (!o.quiet) std::cerr << "griplab: " << key << ": not done in a shard; `" << redo << "` does it\n";
+  return false;
+}
+
 /// After an unsharded, finished run: the force traces of `[report] trace_trials`
 /// (experiments/trace_overlay.h). Only reads the experiment and writes traces/ and
 /// plots/traces.*, so the run's other outputs are the same with and without it.
 void trace_after_run(const Experiment& e, const RunOptions& o, const RunSummary& s) {
   const ExperimentFile& file = e.file();
-  if (!file.trace_trials_dropped.empty() && !o.quiet) {
-    std::cerr << "griplab: " << file.trace_trials_dropped << "\n";
-  }
-  if (file.trace_trials.empty() || s.interrupted) return;
-  if (o.shard_count != 1) {
-    if (!o.quiet) {
-      std::cerr << "griplab: report.trace_trials: not traced in a shard; `griplab trace "
-                << e.name() << " --trial I ...` draws them\n";
-    }
+  if (!after_run_due(file.trace_trials, file.trace_trials_dropped, "report.trace_trials",
+                     "griplab trace " + e.name() + " --trial I ...", o, s)) {
     return;
   }
   const TraceOverlayResult r =
@@ -121,6 +127,23 @@ void trace_after_run(const Experiment& e, const RunOptions& o, const RunSummary&
   std::cerr << "griplab: traced " << r.rows.size() << " trials -> "
             << (r.figure.empty() ? r.script : r.figure).string() << "\n";
   if (!r.note.empty()) std::cerr << "griplab: " << r.note << "\n";
+}
+
+/// After an unsharded, finished run: the stage snapshots of `[report] snapshot_trials`
+/// (experiments/snapshot.h) into plots/snapshots/. Reads the experiment and writes only there.
+void snapshot_after_run(const Experiment& e, const RunOptions& o, const RunSummary& s) {
+  const ExperimentFile& file = e.file();
+  if (!after_run_due(file.snapshot_trials, file.snapshot_trials_dropped, "report.snapshot_trials",
+                     "griplab snapshot " + e.name() + " --trial I", o, s)) {
+    return;
+  }
+  const std::filesystem::path dir = s.out_dir / "plots" / "snapshots";
+  std::size_t images = 0;
+  for (const std::uint64_t trial : file.snapshot_trials) images += write_stage_snapshots(e, trial, dir).images.size();
+  if (!o.quiet) {
+    std::cerr << "griplab: drew " << file.snapshot_trials.size() << " trials (" << images << " pictures) -> "
+              << dir.string() << "\n";
+  }
 }
 
 Experiment load(const std::string& name, const std::vector<std::string>& sets,
@@ -235,6 +258,7 @@ struct CliArgs {
   std::vector<std::uint64_t> trace_trials;
   std::uint64_t snapshot_trial = 0;
   std::vector<double> snapshot_at_s;
+  bool snapshot_forces = false;
   std::vector<std::string> shard_dirs;
   std::string what;
   std::string check_file;
@@ -272,11 +296,13 @@ Subcommands add_subcommands(CLI::App& app, CliArgs& a) {
   c.trace->add_option("--trial", a.trace_trials, "trial index (default 0); repeat for an overlay");
   c.trace->add_option("--out", a.out_dir, "output directory (default runs/NAME-trace)");
 
-  c.snapshot = app.add_subcommand("snapshot", "run a trial and draw the scene at given times (PNG)");
+  c.snapshot = app.add_subcommand("snapshot", "run a trial and draw the scene at given times, or at its stages (PNG)");
   c.snapshot->add_option("experiment", a.experiment, "experiment file or name")->required();
   c.snapshot->add_option("--set", a.sets, "override a value: KEY=VALUE");
   c.snapshot->add_option("--trial", a.snapshot_trial, "trial index (default 0)");
-  c.snapshot->add_option("--at", a.snapshot_at_s, "simulated times [s], comma-separated")->delimiter(',')->required();
+  c.snapshot->add_option("--at", a.snapshot_at_s, "simulated times [s], comma-separated (default: the stages)")
+      ->delimiter(',');
+  c.snapshot->add_flag("--forces", a.snapshot_forces, "draw each fingertip's force on the object");
   c.snapshot->add_option("--out", a.out_dir, "output directory (default runs/NAME-snapshots)");
 
   c.merge = app.add_subcommand("merge", "merge shard run directories");
@@ -357,6 +383,7 @@ int run_command(const CliArgs& a, MpiSession& mpi) {
   const RunSummary s = mpi.active() ? mpi.run_sweep(e, o) : run_sweep(e, o);
   append_paper_table(e, s.out_dir);
   trace_after_run(e, o, s);
+  snapshot_after_run(e, o, s);
   if (a.format == "json") {
     print_file(s.out_dir / "summary.json");
   } else if (!a.quiet) {
@@ -398,12 +425,15 @@ int snapshot_command(const CliArgs& a) {
   Experiment e = load(a.experiment, a.sets, std::nullopt, std::nullopt);
   const std::filesystem::path dir = a.out_dir.empty() ? std::filesystem::path("runs") / (e.name() + "-snapshots")
                                                       : std::filesystem::path(a.out_dir);
-  const SnapshotResult r = write_snapshots(e, a.snapshot_trial, a.snapshot_at_s, dir);
+  const SnapshotOptions options{.forces = a.snapshot_forces};
+  const SnapshotResult r = a.snapshot_at_s.empty() ? write_stage_snapshots(e, a.snapshot_trial, dir, options)
+                                                   : write_snapshots(e, a.snapshot_trial, a.snapshot_at_s, dir, options);
   std::cout << "trial " << r.row.trial << ": " << engine::to_string(r.row.outcome) << "\n";
   for (std::size_t i = 0; i < r.images.size(); ++i) {
-    std::cout << "t = " << format_number(r.taken_at_s[i]) << " s -> " << r.images[i].string() << "\n";
+    const std::string when = std::isnan(r.taken_at_s[i]) ? "camera" : "t = " + format_number(std::round(1e3 * r.taken_at_s[i]) / 1e3) + " s";
+    std::cout << when << " -> " << r.images[i].string() << "\n";
   }
-  if (r.images.size() < a.snapshot_at_s.size()) {
+  if (!a.snapshot_at_s.empty() && r.images.size() < a.snapshot_at_s.size()) {
     std::cerr << "griplab: the trial ended at " << format_number(r.row.metrics.sim_s) << " s, before --at "
               << format_number(a.snapshot_at_s[r.images.size()]) << "\n";
   }
@@ -416,6 +446,9 @@ int check_command(const CliArgs& a) {
             << e.file().trials_per_group << " trials = " << e.trial_count() << " trials";
   for (std::size_t i = 0; i < e.file().trace_trials.size(); ++i) {
     std::cout << (i == 0 ? "; traces trials " : ", ") << e.file().trace_trials[i];
+  }
+  for (std::size_t i = 0; i < e.file().snapshot_trials.size(); ++i) {
+    std::cout << (i == 0 ? "; draws trials " : ", ") << e.file().snapshot_trials[i];
   }
   std::cout << "\n";
   for (const std::string& line : e.mesh_lines()) std::cout << line << "\n";

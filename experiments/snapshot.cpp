@@ -10,9 +10,10 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <memory>
 #include <numbers>
+#include <limits>
 #include <optional>
+#include <string_view>
 
 namespace griplab::experiments {
 namespace {
@@ -29,6 +30,9 @@ constexpr Colour kTable = {0.82, 0.80, 0.76};
 constexpr Colour kObject = {0.95, 0.55, 0.15};
 constexpr Colour kOtherObject = {0.30, 0.50, 0.85};
 constexpr Colour kHand = {0.35, 0.36, 0.40};
+constexpr Colour kForce = {0.85, 0.10, 0.10};
+constexpr double kForceBarWidth_m = 0.003;
+constexpr double kLeastDrawnForce_N = 0.01;
 
 void check_times(const std::vector<double>& at_s) {
   if (at_s.empty()) throw InputError("--at: give at least one time, e.g. --at 1.0,3.5");
@@ -50,10 +54,15 @@ engine::PinholeCamera snapshot_camera(const Eigen::Vector3d& target_W) {
   return c;
 }
 
+/// Towards the light: from above and behind the camera.
+Eigen::Vector3d light_direction_W(const engine::PinholeCamera& camera) {
+  return -(camera.T_W_C.linear() * Eigen::Vector3d(0.3, -0.8, -1.0)).normalized();
+}
+
 /// Diffuse shading of a depth frame: each body's colour times (ambient + its light).
 RgbImage shade(const engine::DepthFrame& f, const engine::PinholeCamera& camera, const engine::WorldMirror& mirror,
                const engine::HandScene& scene) {
-  const Eigen::Vector3d light_W = (camera.T_W_C.linear() * Eigen::Vector3d(0.3, -0.8, -1.0)).normalized() * -1.0;
+  const Eigen::Vector3d light_W = light_direction_W(camera);
   const int object = mirror.ray_body_of(scene.object_body());
   const int table = mirror.ray_body_of(scene.world().table());
   std::vector<int> others;
@@ -66,8 +75,8 @@ RgbImage shade(const engine::DepthFrame& f, const engine::PinholeCamera& camera,
       Colour c = kSky;
       double light = 1.0;
       if (b != engine::RayScene::kNoBody) {
-        c = b == object ? kObject : b == table ? kTable
-            : std::find(others.begin(), others.end(), b) != others.end() ? kOtherObject : kHand;
+        const auto among = [b](const std::vector<int>& ids) { return std::find(ids.begin(), ids.end(), b) != ids.end(); };
+        c = b == object ? kObject : b == table ? kTable : among(others) ? kOtherObject : kHand;
         light = 0.3 + 0.7 * std::abs(f.normal_W[i].dot(light_W));
       }
       std::uint8_t* p = image.pixel(u, v);
@@ -79,12 +88,73 @@ RgbImage shade(const engine::DepthFrame& f, const engine::PinholeCamera& camera,
   return image;
 }
 
-}  // namespace
+/// Each fingertip's force on the object as a bar from its centre of pressure (header), in a
+/// scene of its own.
+void add_force_bars(engine::RayScene& scene, const HandTraceSample& s) {
+  for (std::size_t f = 0; f < s.tactile.size(); ++f) {
+    const engine::PadTotals& t = s.tactile[f];
+    const Eigen::Vector3d f_T(-t.shear_P.x(), -t.shear_P.y(), t.normal_N);
+    if (f_T.norm() < kLeastDrawnForce_N) continue;
+    const Eigen::Isometry3d T_W_T = s.scene->tactile_pose_W(static_cast<int>(f));
+    const Eigen::Vector3d along_W = T_W_T.linear() * f_T.normalized();
+    const double length_m = kForceBar_m_per_N * f_T.norm();
+    Eigen::Isometry3d T_W_bar = Eigen::Isometry3d::Identity();
+    T_W_bar.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), along_W).toRotationMatrix();
+    T_W_bar.translation() = T_W_T * t.cop_P + 0.5 * length_m * along_W;
+    engine::RayBodyGeometry g;
+    g.add_box(T_W_bar, Eigen::Vector3d(kForceBarWidth_m, kForceBarWidth_m, length_m));
+    scene.add_body(g);
+  }
+}
 
-SnapshotResult write_snapshots(const Experiment& experiment, std::uint64_t trial, const std::vector<double>& at_s,
-                               const fs::path& dir) {
+/// The force bars over `image`, seen through whatever hides them (inside the object or a
+/// fingertip), lit as the scene is.
+void overlay_force_bars(const HandTraceSample& s, const engine::PinholeCamera& camera, RgbImage& image) {
+  engine::RayScene bars;
+  add_force_bars(bars, s);
+  if (bars.body_count() == 0) return;
+  const engine::DepthFrame f = engine::capture_depth(bars, camera);
+  const Eigen::Vector3d light_W = light_direction_W(camera);
+  for (int v = 0; v < f.height; ++v) {
+    for (int u = 0; u < f.width; ++u) {
+      const std::size_t i = f.index(u, v);
+      if (f.body[i] == engine::RayScene::kNoBody) continue;
+      const double light = 0.5 + 0.5 * std::abs(f.normal_W[i].dot(light_W));
+      std::uint8_t* p = image.pixel(u, v);
+      for (std::size_t k = 0; k < 3; ++k) p[k] = static_cast<std::uint8_t>(std::lround(255.0 * kForce[k] * light));
+    }
+  }
+}
+
+/// Draws one trial's scene at chosen samples, each through a fresh mirror of its world, from
+/// a camera aimed at where the object was at the first sample.
+class SceneDrawer {
+ public:
+  explicit SceneDrawer(const SnapshotOptions& options) : options_(options) {}
+
+  /// Aims the camera at the first sample it is given.
+  void aim(const HandTraceSample& s) {
+    if (!camera_) camera_ = snapshot_camera(s.scene->object_state().T_W_B.translation());
+  }
+  void draw(const HandTraceSample& s, const fs::path& file, SnapshotResult& r) {
+    aim(s);
+    engine::WorldMirror mirror(s.scene->world());
+    const engine::DepthFrame frame = engine::capture_depth(mirror.scene(), *camera_);
+    RgbImage image = shade(frame, *camera_, mirror, *s.scene);
+    if (options_.forces) overlay_force_bars(s, *camera_, image);
+    write_png(image, file);
+    r.images.push_back(file);
+    r.taken_at_s.push_back(s.t_s);
+  }
+
+ private:
+  SnapshotOptions options_;
+  std::optional<engine::PinholeCamera> camera_;
+};
+
+/// Refuses what write_snapshots refuses before any run, and makes `dir`.
+void check_snapshot_trial(const Experiment& experiment, std::uint64_t trial, const fs::path& dir) {
   check_trace_trial(experiment, trial);
-  check_times(at_s);
   if (!experiment.resolve(trial).hand_model) {
     throw InputError("snapshot: trial " + std::to_string(trial) +
                      " uses the pinch gripper; snapshots are drawn for articulated hands (hand.card = leap_hand)");
@@ -92,24 +162,79 @@ SnapshotResult write_snapshots(const Experiment& experiment, std::uint64_t trial
   std::error_code error;
   fs::create_directories(dir, error);
   if (error) throw InputError(dir.string() + ": cannot create the directory: " + error.message());
+}
+
+/// What the prediction's camera saw (header), or nothing for another grasp source.
+void write_camera_view(const Experiment& experiment, std::uint64_t trial, const fs::path& file, SnapshotResult& r) {
+  HandTrialInputs in = hand_trial_inputs(experiment.resolve(trial));
+  if (in.grasp_source != engine::GraspSource::prediction) return;
+  in.prediction.keep_frame = true;
+  const engine::HandPregrasp p = engine::predict_hand_pregrasp(in.scene, in.prediction, false, camera_noise_seed(in.seed));
+  const engine::DepthFrame& f = *p.frame;
+  double near_m = std::numeric_limits<double>::infinity(), far_m = -near_m;
+  for (const double z : f.depth_m) {
+    if (std::isnan(z)) continue;
+    near_m = std::min(near_m, z);
+    far_m = std::max(far_m, z);
+  }
+  const double span_m = std::max(far_m - near_m, 1e-3);
+  RgbImage image(f.width, f.height);
+  for (int v = 0; v < f.height; ++v) {
+    for (int u = 0; u < f.width; ++u) {
+      const std::size_t i = f.index(u, v);
+      const double z = f.depth_m[i];
+      const double grey = std::isnan(z) ? 0.0 : 0.25 + 0.75 * (z - near_m) / span_m;
+      Colour c = {grey, grey, grey};
+      if (!std::isnan(z) && f.body[i] == p.object_ray_body) c = kObject;
+      std::uint8_t* px = image.pixel(u, v);
+      for (std::size_t k = 0; k < 3; ++k) px[k] = static_cast<std::uint8_t>(std::lround(255.0 * c[k]));
+    }
+  }
+  write_png(image, file);
+  r.images.push_back(file);
+  r.taken_at_s.push_back(std::numeric_limits<double>::quiet_NaN());
+}
+
+}  // namespace
+
+SnapshotResult write_snapshots(const Experiment& experiment, std::uint64_t trial, const std::vector<double>& at_s,
+                               const fs::path& dir, const SnapshotOptions& options) {
+  check_times(at_s);
+  check_snapshot_trial(experiment, trial, dir);
   SnapshotResult r;
-  std::unique_ptr<engine::WorldMirror> mirror;
-  std::optional<engine::PinholeCamera> camera;
+  SceneDrawer drawer(options);
   std::size_t next = 0;
   const auto observe = [&](const HandTraceSample& s) {
     if (s.scene == nullptr) return;
-    if (!mirror) {  // at the first sample: the camera aims at where the object starts
-      mirror = std::make_unique<engine::WorldMirror>(s.scene->world());
-      camera = snapshot_camera(s.scene->object_state().T_W_B.translation());
-    }
+    drawer.aim(s);
     if (next >= at_s.size() || s.t_s + 1e-9 < at_s[next]) return;
-    mirror->update();
-    const engine::DepthFrame frame = engine::capture_depth(mirror->scene(), *camera);
-    const fs::path file = dir / ("trial-" + std::to_string(trial) + "-t" + format_number(at_s[next]) + ".png");
-    write_png(shade(frame, *camera, *mirror, *s.scene), file);
-    r.images.push_back(file);
-    r.taken_at_s.push_back(s.t_s);
+    drawer.draw(s, dir / ("trial-" + std::to_string(trial) + "-t" + format_number(at_s[next]) + ".png"), r);
     ++next;
+  };
+  r.row = experiment.run_traced(trial, {}, observe);
+  return r;
+}
+
+SnapshotResult write_stage_snapshots(const Experiment& experiment, std::uint64_t trial, const fs::path& dir,
+                                     const SnapshotOptions& options) {
+  check_snapshot_trial(experiment, trial, dir);
+  SnapshotResult r;
+  const std::string stem = "trial-" + std::to_string(trial) + "-";
+  write_camera_view(experiment, trial, dir / (stem + "camera.png"), r);
+  SceneDrawer drawer(options);
+  constexpr std::array<std::pair<const char*, const char*>, 4> kStages = {
+      {{"", "pregrasp"}, {"lift", "lift"}, {"hold", "hold"}, {"done", "end"}}};
+  std::size_t next = 0;
+  const auto observe = [&](const HandTraceSample& s) {
+    if (s.scene == nullptr) return;
+    // The first sample is the pre-grasp; later stages at their phase's first sample, skipping
+    // stages a trial never reaches (one that ends before the lift still gets its end).
+    for (std::size_t k = next; k < kStages.size(); ++k) {
+      if (k > 0 && std::string_view(s.phase) != kStages[k].first) continue;
+      drawer.draw(s, dir / (stem + kStages[k].second + ".png"), r);
+      next = k + 1;
+      return;
+    }
   };
   r.row = experiment.run_traced(trial, {}, observe);
   return r;

@@ -62,15 +62,19 @@ std::vector<std::vector<Eigen::Vector3d>> link_points_B(const HandScene& scene, 
   return out;
 }
 
+/// The object's points in the camera's frame; the frame itself into `out` with keep_frame.
 std::vector<Eigen::Vector3d> camera_points_W(const HandScene& scene, const std::vector<BodyId>& hand,
-                                             const CameraView& view, std::uint64_t seed) {
+                                             const HandPredictionSettings& settings, std::uint64_t seed,
+                                             HandPregrasp& out) {
+  const CameraView& view = settings.camera;
   WorldMirror mirror(scene.world(), hand);
-  PinholeCamera camera;
-  const Eigen::Vector3d aim_W(view.aim_W.x(), view.aim_W.y(), 0.0);
-  camera.look_at(view.eye_W(), aim_W);
-  DepthFrame frame = capture_depth(mirror.scene(), camera);
-  if (view.noise) frame = with_noise(frame, camera, DepthNoise{}, seed);
-  return segmented_points_W(frame, camera, mirror.ray_body_of(scene.object_body()));
+  out.camera.look_at(view.eye_W(), Eigen::Vector3d(view.aim_W.x(), view.aim_W.y(), 0.0));
+  DepthFrame frame = capture_depth(mirror.scene(), out.camera);
+  if (view.noise) frame = with_noise(frame, out.camera, DepthNoise{}, seed);
+  out.object_ray_body = mirror.ray_body_of(scene.object_body());
+  std::vector<Eigen::Vector3d> points = segmented_points_W(frame, out.camera, out.object_ray_body);
+  if (settings.keep_frame) out.frame = std::move(frame);
+  return points;
 }
 
 std::vector<Eigen::Vector3d> full_surface_W(const HandScene& scene) {
@@ -115,7 +119,7 @@ HandPregrasp predict_hand_pregrasp(const HandSceneSpec& spec, const HandPredicti
 
   HandPregrasp out;
   const std::vector<Eigen::Vector3d> points_W =
-      oracle ? full_surface_W(scene) : camera_points_W(scene, links, settings.camera, seed);
+      oracle ? full_surface_W(scene) : camera_points_W(scene, links, settings, seed, out);
   VisibleObjectEstimate estimate =
       oracle ? estimate_visible_object(points_W, 0.0, std::nullopt)
              : estimate_visible_object(points_W, 0.0, settings.camera.eye_W(), settings.camera.edge_allowance_m());

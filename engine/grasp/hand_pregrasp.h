@@ -13,6 +13,7 @@
 // The oracle: the same choice with full knowledge, the object's whole collision surface as
 // its points (no completion) and its true centre of mass.
 
+#include "engine/camera/depth_frame.h"
 #include "engine/grasp/palm_grasp.h"
 #include "engine/hand_scene.h"
 
@@ -57,6 +58,7 @@ struct CameraView {
 struct HandPredictionSettings {
   CameraView camera;
   PalmGraspSettings palm;
+  bool keep_frame = false;  ///< keep the camera's frame in the result (pictures; 13 MB)
 };
 
 struct HandPregrasp {
@@ -67,6 +69,9 @@ struct HandPregrasp {
   int checked = 0;
   PalmCandidate chosen;
   VisibleObject object;            ///< the estimate the choice came from
+  std::optional<DepthFrame> frame;  ///< the camera's (noisy) frame, with keep_frame
+  PinholeCamera camera;             ///< the camera that took it
+  int object_ray_body = -1;         ///< the object's id in frame.body
 };
 
 /// Predicts `spec`'s pre-grasp (its palm_pose and palm_T_W_B are ignored). `seed` draws the

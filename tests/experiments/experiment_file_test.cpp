@@ -1,5 +1,5 @@
-// experiments/experiment_file.cpp: the [report] trace_trials key, read from the file and from
-// --set, and checked against the experiment's trial numbering.
+// experiments/experiment_file.cpp: the [report] trace_trials and snapshot_trials keys, read from
+// the file and from --set, and checked against the experiment's trial numbering.
 
 #include "experiments/experiment_file.h"
 
@@ -109,6 +109,25 @@ TEST(TraceTrials, FileIndicesAreDroppedWhenOverridesRenumberTheTrials) {
   // New values on an axis of the same length, or another seed, keep the numbering.
   EXPECT_EQ(load_experiment(file, {"policy.K_L=[0.5, 1, 2]", "experiment.seed=3"}).trace_trials,
             (std::vector<std::uint64_t>{1, 11}));
+}
+
+TEST(SnapshotTrials, AreReadCheckedAndDroppedAsTraceTrialsAre) {
+  const TempDir dir;
+  EXPECT_NE(load_error(write_experiment(dir, "snapshot_trials = [12]")).find(
+                ":9: report.snapshot_trials: 12: no such trial; the experiment has 12 trials"),
+            std::string::npos);
+  const fs::path file = write_experiment(dir, "trace_trials = [2]\nsnapshot_trials = [0, 11]");
+  const ExperimentFile e = load_experiment(file, {});
+  EXPECT_EQ(e.snapshot_trials, (std::vector<std::uint64_t>{0, 11}));
+  EXPECT_EQ(e.trace_trials, (std::vector<std::uint64_t>{2}));
+  EXPECT_NE(load_error(file, {"report.snapshot_trials=[4, 4]"}).find("report.snapshot_trials: 4: listed twice"),
+            std::string::npos);
+  const ExperimentFile renumbered = load_experiment(file, {"object.card=egg"});
+  EXPECT_TRUE(renumbered.snapshot_trials.empty());
+  EXPECT_NE(renumbered.snapshot_trials_dropped.find("report.snapshot_trials = [0, 11] not drawn"), std::string::npos)
+      << renumbered.snapshot_trials_dropped;
+  EXPECT_EQ(load_experiment(file, {"object.card=egg", "report.snapshot_trials=[5]"}).snapshot_trials,
+            (std::vector<std::uint64_t>{5}));
 }
 
 }  // namespace

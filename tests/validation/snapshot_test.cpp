@@ -1,6 +1,8 @@
 // Pictures of a trial (experiments/snapshot.h): one PNG per requested time, readable, of the
 // camera's size, showing the object (its colour) under the hand; the trial's row is the run's;
-// the pinch gripper and bad times are refused.
+// the pinch gripper and bad times are refused. Stage pictures: the camera's view for a
+// predicted grasp, then the pre-grasp, lift, hold and end; force bars appear where the
+// fingertips press.
 
 #include "engine/input_error.h"
 #include "experiments/experiment_file.h"
@@ -10,6 +12,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 
 namespace griplab::experiments {
@@ -41,6 +44,33 @@ TEST(Snapshot, WritesOnePictureOfTheSceneAtEachTime) {
     EXPECT_EQ(image.height, 600);
     EXPECT_GT(orange_pixels(image), 500) << r.images[i];
   }
+}
+
+int red_pixels(const RgbImage& image) {
+  int n = 0;
+  for (std::size_t i = 0; i < image.rgb.size(); i += 3) {
+    const int r = image.rgb[i], g = image.rgb[i + 1], b = image.rgb[i + 2];
+    n += (r > 3 * g && r > 3 * b && r > 60) ? 1 : 0;
+  }
+  return n;
+}
+
+TEST(Snapshot, StagePicturesOfAPredictedGraspBeginWithTheCamerasView) {
+  const Experiment e(load_experiment(kExperiments / "grasp_prediction.toml",
+                                     {"experiment.trials_per_group=1", "object.card=ycb_apple",
+                                      "grasp.source=prediction", "protocol.hold_s=0.2"}));
+  test::TempDir dir;
+  const SnapshotResult r = write_stage_snapshots(e, 0, dir.path(), {.forces = true});
+  ASSERT_EQ(r.images.size(), 5u);
+  const char* names[] = {"camera", "pregrasp", "lift", "hold", "end"};
+  for (std::size_t i = 0; i < r.images.size(); ++i) {
+    EXPECT_EQ(r.images[i].filename(), "trial-0-" + std::string(names[i]) + ".png");
+    EXPECT_GT(orange_pixels(read_png(r.images[i])), 200) << r.images[i] << ": the object";
+  }
+  EXPECT_EQ(read_png(r.images[0]).width, 640) << "the Azure Kinect's frame";
+  EXPECT_TRUE(std::isnan(r.taken_at_s[0]));
+  EXPECT_EQ(red_pixels(read_png(r.images[1])), 0) << "no fingertip touches at the pre-grasp";
+  EXPECT_GT(red_pixels(read_png(r.images[3])), 20) << "the fingertips press while it is held";
 }
 
 TEST(Snapshot, RefusesThePinchGripperAndBadTimes) {
