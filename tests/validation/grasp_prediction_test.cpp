@@ -87,9 +87,12 @@ TEST(GraspPrediction, EveryYcbScansPredictedPregraspKeepsTheMarginFromItsTrueSha
     }
     ++chosen;
     const double d = true_clearance_m(spec, *p.T_W_B);
-    std::printf("%-22s %5zu points, %3d/%3d checked, width %5.1f mm, tilt %+.2f, lift %+.3f, true clearance %5.1f mm\n",
+    const Eigen::Vector3d com_W = HandScene(spec).object_state().T_W_B.translation();
+    const double centre_error_mm = 1e3 * (p.object.com_estimate_W - com_W).head<2>().norm();
+    std::printf("%-22s %5zu points, %3d/%3d checked, width %5.1f mm, tilt %+.2f, lift %+.3f, true clearance %5.1f mm, "
+                "centre %4.1f mm off\n",
                 file.stem().c_str(), p.visible_points, p.checked, p.candidates, 1e3 * p.chosen.width_m,
-                p.chosen.tilt_rad, p.chosen.lift_m, 1e3 * d);
+                p.chosen.tilt_rad, p.chosen.lift_m, 1e3 * d, centre_error_mm);
     EXPECT_GT(d, settings.palm.margin_m) << file.stem();
   }
   std::printf("%d of %zu scans have a pre-grasp\n", chosen, scans.size());
