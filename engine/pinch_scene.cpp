@@ -1,6 +1,7 @@
 #include "engine/pinch_scene.h"
 
 #include "engine/bullet_object_shape.h"
+#include "engine/camera/shape_surface.h"
 #include "engine/contact_dispatcher.h"
 #include "engine/contact_solver.h"
 #include "engine/field_check.h"
@@ -69,6 +70,14 @@ std::vector<std::string> SceneSpec::validate() const {
                 "must be -1 (from object.grasp_at) or > 0");
   scene.non_negative("hand_clearance_m", hand_clearance_m);
   for (auto& p : std::move(scene).problems()) problems.push_back(p);
+  if (pregrasp) {
+    const bool level = pregrasp->T_W_H.matrix().allFinite() &&
+                       (pregrasp->T_W_H.linear().col(2) - Eigen::Vector3d::UnitZ()).norm() < 1e-9;
+    if (!level) problems.emplace_back("the predicted pinch pre-grasp is not a finite, level hand pose");
+    if (!(pregrasp->opening_m > 0.0 && pregrasp->opening_m <= hand.max_opening_m)) {
+      problems.emplace_back("the predicted pinch pre-grasp's opening is not within (0, hand.max_opening_m]");
+    }
+  }
   if (hand.pad_modulus_Pa > 0.0 && object.rolling_friction_m == 0.0) {
     // Bullet 3.24 creates a contact's twisting row only where its rolling coefficient is > 0.
     problems.push_back(
@@ -218,6 +227,13 @@ struct PinchScene::Impl {
     // Pads must not touch the table: the grasp axis sits at least half a pad above it.
     geometry.grasp_height_m =
         std::max(geometry.grasp_height_m, 0.5 * spec.hand.pad_height_m + 0.002);
+    if (spec.pregrasp) {
+      geometry.grasp_height_m = spec.pregrasp->T_W_H.translation().z();
+      geometry.initial_opening_m = spec.pregrasp->opening_m;
+      const double width = spec.pregrasp->opening_m - 2.0 * spec.hand_clearance_m;
+      object_contact_radius_m = o.contact_radius_m > 0.0 ? o.contact_radius_m : 0.5 * std::max(width, 1e-3);
+      return;
+    }
     const double width_x = hi.x() - lo.x();
     object_contact_radius_m = o.contact_radius_m > 0.0 ? o.contact_radius_m : 0.5 * width_x;
     geometry.initial_opening_m =
@@ -264,6 +280,7 @@ struct PinchScene::Impl {
     const double palm_half_z = 0.01;
     initial_T_W_H = Eigen::Isometry3d::Identity();
     initial_T_W_H.translation() = Eigen::Vector3d(0, 0, geometry.grasp_height_m);
+    if (spec.pregrasp) initial_T_W_H = spec.pregrasp->T_W_H;
     target_T_W_H = initial_T_W_H;
     T_palm_H.translation() = Eigen::Vector3d(0, 0, -(h.finger_length_m + palm_half_z));
     T_H_S.translation() = Eigen::Vector3d(0, 0, h.finger_length_m + 2.0 * palm_half_z);
@@ -288,6 +305,12 @@ struct PinchScene::Impl {
     const btTransform frame_palm = to_bt(T_palm_H * T_H_S);
     wrist_joint = new btFixedConstraint(*palm, *arm, frame_palm, btTransform::getIdentity());
     constraints.emplace_back(wrist_joint);
+    // btVector3 leaves its storage as it finds it, and Bullet writes the feedback only when it
+    // solves the joint: zero until then (the settle phase's first samples read it).
+    for (btVector3* v : {&wrist_feedback.m_appliedForceBodyA, &wrist_feedback.m_appliedTorqueBodyA,
+                         &wrist_feedback.m_appliedForceBodyB, &wrist_feedback.m_appliedTorqueBodyB}) {
+      v->setZero();
+    }
     wrist_joint->setJointFeedback(&wrist_feedback);
     wrist_joint->enableFeedback(true);
     world->addConstraint(wrist_joint, /*disableCollisionsBetweenLinkedBodies=*/true);
@@ -606,6 +629,11 @@ void PinchScene::step() { impl_->step(); }
 double PinchScene::time_s() const { return impl_->time_s; }
 double PinchScene::time_step_s() const { return impl_->spec.world.time_step_s; }
 const ObjectGeometry& PinchScene::object_geometry() const { return impl_->geometry; }
+RayBodyGeometry PinchScene::object_surface_B() const {
+  RayBodyGeometry g;
+  append_shape_surface(*impl_->object->getCollisionShape(), Eigen::Isometry3d::Identity(), g);
+  return g;
+}
 Eigen::Isometry3d PinchScene::initial_hand_pose_W() const { return impl_->initial_T_W_H; }
 void PinchScene::tactile_contacts(int pad, std::vector<TactileContact>& out) const {
   if (pad != 0 && pad != 1) throw std::invalid_argument("tactile_contacts: pad sensor must be 0 or 1");

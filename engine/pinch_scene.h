@@ -19,6 +19,7 @@
 // object with exactly the commanded grip. The two actuator reactions on the palm are equal,
 // opposite and on one line, so they cancel and are not applied.
 
+#include "engine/camera/ray_scene.h"
 #include "engine/hand_spec.h"
 #include "engine/object_spec.h"
 #include "engine/scene.h"
@@ -27,10 +28,18 @@
 #include <Eigen/Geometry>
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 namespace griplab::engine {
+
+/// A pre-grasp chosen for the jaw (grasp/pinch_grasp.h): the hand frame H, level (z_H up), its
+/// closing axis x_H across the object, and the gap between the pad surfaces.
+struct PinchPregrasp {
+  Eigen::Isometry3d T_W_H = Eigen::Isometry3d::Identity();
+  double opening_m = 0.0;
+};
 
 struct SceneSpec {
   WorldSettings world;
@@ -40,6 +49,9 @@ struct SceneSpec {
   /// Height of the grasp axis above the table; negative = at the object's centre of mass.
   double grasp_height_m = -1.0;
   double hand_clearance_m = 0.01;    ///< initial gap between each pad and the object's bounds
+  /// Overrides the automatic pre-grasp (at the centre of mass, closing along world x, the pads
+  /// hand_clearance_m outside the object's bounds).
+  std::optional<PinchPregrasp> pregrasp;
 
   /// Every bad field of the world, object and hand, and of their combination; empty when
   /// valid.
@@ -94,6 +106,9 @@ class PinchScene final : public Scene {
   [[nodiscard]] const ObjectGeometry& object_geometry() const;
   /// Gap between the two pad surfaces [m].
   [[nodiscard]] double finger_opening_m() const;
+  /// The target object's collision surface in its body frame (its pose: object_state().T_W_B),
+  /// for a camera's view of the scene.
+  [[nodiscard]] RayBodyGeometry object_surface_B() const;
 
  private:
   struct Impl;

@@ -81,6 +81,21 @@ FlatConfig load_object_card(const std::string& name, const std::string& named_by
   return card;
 }
 
+/// Whether object.mesh makes the object a mesh (README, "Decisions"): it does unless
+/// object.shape comes from a stronger source (--set over the file and the grid, those over
+/// the object card), so `--set object.shape=box` on a mesh card makes a box and
+/// `--set object.mesh=...` on a box file a mesh.
+bool mesh_decides_shape(const FlatConfig& cfg, const std::set<std::string>& from_card) {
+  const auto mesh = cfg.find("object.mesh");
+  if (mesh == cfg.end()) return false;
+  const auto shape = cfg.find("object.shape");
+  if (shape == cfg.end()) return true;
+  const auto level = [&](const std::string& key, const ConfigValue& v) {
+    return from_card.count(key) ? 0 : v.origin.starts_with("--set") ? 2 : 1;
+  };
+  return level("object.mesh", mesh->second) >= level("object.shape", shape->second);
+}
+
 double draw(const RandomDraw& d, const FlatConfig& cfg, engine::Rng& rng, ConfigValue& out) {
   out.origin = d.origin;
   switch (d.kind) {
@@ -151,7 +166,7 @@ std::vector<std::string> hand_scene_problems(const TrialSettings& t) {
   if (t.grasp_source != engine::GraspSource::card && !t.palm_pose.empty()) {
     problems.emplace_back("scene.palm_pose is used only with grasp.source = \"card\"");
   }
-  for (std::string& p : t.prediction.palm.validate()) problems.push_back(std::move(p));
+  for (std::string& p : t.prediction.search.validate()) problems.push_back(std::move(p));
   for (std::string& p : t.prediction.camera.validate()) problems.push_back(std::move(p));
   return problems;
 }
@@ -256,9 +271,9 @@ void Experiment::resolve_hand_scene(const FlatConfig& cfg, const TrialSettings& 
     throw InputError(cfg.at("scene.grasp_centre").origin + ": scene.grasp_centre: the pinch gripper "
                      "grasps over the centre of mass; the choice is for articulated hands");
   }
-  if (t.grasp_source != engine::GraspSource::bounding_box && pinch) {
-    throw InputError(cfg.at("grasp.source").origin + ": grasp.source: the pinch gripper's grasp comes from "
-                     "the object's bounds; the other sources are for articulated hands (hand.card = leap_hand)");
+  if (t.grasp_source == engine::GraspSource::card && pinch) {
+    throw InputError(cfg.at("grasp.source").origin + ": grasp.source = \"card\": the pinch gripper has no palm "
+                     "pose to give; its grasp comes from its bounds, a prediction or the oracle");
   }
   if (t.protocol.push.active() && pinch) {
     const auto push = cfg.find("protocol.push_N");
@@ -269,8 +284,8 @@ void Experiment::resolve_hand_scene(const FlatConfig& cfg, const TrialSettings& 
   r.keep_out_radius_m = t.keep_out_radius_m;
   r.palm_pose = t.palm_pose;
   r.grasp_centre = t.grasp_centre;
-  r.grasp_source = t.grasp_source;
-  r.prediction = t.prediction;
+  r.inputs.grasp_source = t.grasp_source;
+  r.inputs.prediction = t.prediction;
 }
 
 std::vector<engine::ObjectSpec> Experiment::resolve_other_objects(const ConfigValue& value) const {
@@ -340,9 +355,12 @@ ResolvedTrial Experiment::resolve_at(std::uint64_t trial, const DrawEnd& end) co
     rest /= axis.values.size();
   }
   // The object card fills what the file, the grid and --set left open.
+  std::set<std::string> from_card;
   if (const auto it = cfg.find("object.card"); it != cfg.end() && it->second.is_text()) {
     const std::string card = std::get<std::string>(it->second.value);
-    for (auto& [k, v] : load_object_card(card, it->second.origin + ": object.card")) cfg.emplace(k, v);
+    for (auto& [k, v] : load_object_card(card, it->second.origin + ": object.card")) {
+      if (cfg.emplace(k, v).second) from_card.insert(k);
+    }
   }
   apply_hand_card(cfg, r);
   // A mesh object is named after its file, unless a name comes with it: from the same file
@@ -396,9 +414,7 @@ ResolvedTrial Experiment::resolve_at(std::uint64_t trial, const DrawEnd& end) co
       unknown_key(key, value, known);
     }
   }
-  if (t.scene.object.shape != engine::ShapeKind::mesh && cfg.count("object.mesh")) {
-    t.scene.object.shape = engine::ShapeKind::mesh;
-  }
+  if (mesh_decides_shape(cfg, from_card)) t.scene.object.shape = engine::ShapeKind::mesh;
   if (t.grip.initial_N >= 0.0) {
     r.policy_params[t.policy == "open_loop" ? "grip_N" : "initial_grip_N"] = t.grip.initial_N;
   }
@@ -464,8 +480,8 @@ HandTrialInputs hand_trial_inputs(const ResolvedTrial& r) {
   h.scene.keep_out_radius_m = r.keep_out_radius_m;
   h.scene.palm_pose = r.palm_pose;
   h.scene.grasp_centre = r.grasp_centre;
-  h.grasp_source = r.grasp_source;
-  h.prediction = r.prediction;
+  h.grasp_source = r.inputs.grasp_source;
+  h.prediction = r.inputs.prediction;
   h.scene.placement_seed = engine::splitmix64(r.inputs.seed ^ kPlacementStream);
   h.protocol = r.inputs.protocol;
   h.sensors = r.inputs.sensors;

@@ -48,8 +48,6 @@ struct ResolvedTrial {
   double keep_out_radius_m = 0.12;
   std::vector<double> palm_pose;
   engine::GraspCentre grasp_centre = engine::GraspCentre::centre_of_mass;
-  engine::GraspSource grasp_source = engine::GraspSource::bounding_box;
-  engine::HandPredictionSettings prediction;
   std::uint64_t group = 0;
 };
 

@@ -510,6 +510,7 @@ ExperimentFile load_experiment(const std::filesystem::path& path,
       set_trial_list(v, *list);
     } else {
       if (key.ends_with(".mesh") && v.is_text()) {
+        if (std::get<std::string>(v.value).empty()) fail("--set", key, "\"\": expected a mesh file");
         v.value = std::filesystem::absolute(std::get<std::string>(v.value)).lexically_normal().string();
       }
       // A list on a swept key gives the axis new values; anything else fixes the key.

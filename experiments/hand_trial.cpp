@@ -305,12 +305,7 @@ engine::TrialMetrics run_hand_trial(const HandTrialInputs& in, const HandTraceSi
   const bool oracle = in.grasp_source == engine::GraspSource::oracle;
   const engine::HandPregrasp pregrasp =
       engine::predict_hand_pregrasp(in.scene, in.prediction, oracle, camera_noise_seed(in.seed));
-  if (!pregrasp.T_W_B) {
-    engine::TrialMetrics m;
-    m.no_grasp = true;
-    m.invalid_reason = "no grasp: " + pregrasp.no_grasp_reason;
-    return m;
-  }
+  if (!pregrasp.T_W_B) return no_grasp_metrics(pregrasp.no_grasp_reason);
   HandTrialInputs placed = in;
   placed.scene.palm_T_W_B = pregrasp.T_W_B;
   HandLift trial(placed, trace);

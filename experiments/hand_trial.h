@@ -34,7 +34,6 @@
 
 #include "engine/grasp/hand_pregrasp.h"
 #include "engine/hand_scene.h"
-#include "engine/random.h"
 #include "engine/trial_outcome.h"
 #include "experiments/pinch_trial.h"
 #include "experiments/sensor_sampler.h"
@@ -62,7 +61,7 @@ struct HandTrialInputs {
   /// prediction or oracle: the pre-grasp from engine/grasp/hand_pregrasp.h, replacing the
   /// scene's; no pre-grasp ends the trial as no_grasp. The others leave the scene's as it is.
   engine::GraspSource grasp_source = engine::GraspSource::bounding_box;
-  engine::HandPredictionSettings prediction;
+  engine::GraspPredictionSettings prediction;
 };
 
 /// One row of a hand trial's time series (`griplab trace`), the state after a step.
@@ -89,12 +88,6 @@ using HandTraceSink = std::function<void(const HandTraceSample&)>;
 /// Largest slide since the lift start that still counts as held, whatever the card's
 /// hold tolerance [m].
 inline constexpr double kHandLiftSlipLimit_m = 0.02;
-
-/// The seed of the prediction's depth-camera noise in trial seed `trial_seed`'s trial, a stream
-/// apart from its others.
-[[nodiscard]] constexpr std::uint64_t camera_noise_seed(std::uint64_t trial_seed) {
-  return engine::splitmix64(trial_seed ^ 0xCA3E7A5EEDULL);
-}
 
 /// Runs the trial. `trace`, if set, receives one sample every 1/protocol.trace_rate_Hz and
 /// the final state. Throws InputError if the scene cannot be built.

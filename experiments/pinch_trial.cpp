@@ -1,5 +1,6 @@
 #include "experiments/pinch_trial.h"
 
+#include "engine/grasp/pinch_pregrasp.h"
 #include "engine/input_error.h"
 #include "engine/tactile_pad.h"
 #include "experiments/force_window.h"
@@ -208,11 +209,27 @@ void PinchLift::finish() {
 
 }  // namespace
 
+engine::TrialMetrics no_grasp_metrics(const std::string& reason) {
+  engine::TrialMetrics m;
+  m.no_grasp = true;
+  m.invalid_reason = "no grasp: " + reason;
+  return m;
+}
+
 engine::TrialMetrics run_pinch_trial(const TrialInputs& in, policies::GripPolicy& policy,
                                      policies::GripForceController& controller,
                                      const TraceSink& trace, TrialTiming* timing) {
   require_valid(in.protocol, in.sensors, in.scene.world.time_step_s);
-  PinchLift trial(in, policy, controller, trace);
+  if (in.grasp_source != engine::GraspSource::prediction && in.grasp_source != engine::GraspSource::oracle) {
+    PinchLift trial(in, policy, controller, trace);
+    return trial.run(timing);
+  }
+  const engine::PinchPregraspResult pregrasp = engine::predict_pinch_pregrasp(
+      in.scene, in.prediction, in.grasp_source == engine::GraspSource::oracle, camera_noise_seed(in.seed));
+  if (!pregrasp.pregrasp) return no_grasp_metrics(pregrasp.no_grasp_reason);
+  TrialInputs placed = in;
+  placed.scene.pregrasp = pregrasp.pregrasp;
+  PinchLift trial(placed, policy, controller, trace);
   return trial.run(timing);
 }
 

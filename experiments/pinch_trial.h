@@ -7,7 +7,9 @@
 // Observation, and the finger force from a policies::GripForceController.
 // Metrics come from the ideal (noise-free) state; the policy sees only noisy readings.
 
+#include "engine/grasp/grasp_source.h"
 #include "engine/pinch_scene.h"
+#include "engine/random.h"
 #include "engine/trial_outcome.h"
 #include "experiments/sensor_sampler.h"
 #include "experiments/trial_protocol.h"
@@ -46,7 +48,20 @@ struct TrialInputs {
   TrialProtocol protocol;
   SensorSuite sensors;
   std::uint64_t seed = 0;  ///< the trial's own seed: sensor noise draws
+  /// prediction or oracle: the pre-grasp from engine/grasp/pinch_pregrasp.h replaces the
+  /// scene's; no pre-grasp ends the trial as no_grasp.
+  engine::GraspSource grasp_source = engine::GraspSource::bounding_box;
+  engine::GraspPredictionSettings prediction;
 };
+
+/// The seed of the prediction's depth-camera noise in trial seed `trial_seed`'s trial, a stream
+/// apart from its others.
+[[nodiscard]] constexpr std::uint64_t camera_noise_seed(std::uint64_t trial_seed) {
+  return engine::splitmix64(trial_seed ^ 0xCA3E7A5EEDULL);
+}
+
+/// The metrics of a trial whose grasp stage found no pre-grasp.
+[[nodiscard]] engine::TrialMetrics no_grasp_metrics(const std::string& reason);
 
 /// Where a trial's wall time went (for benchmarks).
 struct TrialTiming {

@@ -59,7 +59,7 @@ struct TrialSettings {
   std::vector<double> palm_pose;  ///< articulated hands: the pre-grasp's palm pose override
   engine::GraspCentre grasp_centre = engine::GraspCentre::centre_of_mass;
   engine::GraspSource grasp_source = engine::GraspSource::bounding_box;
-  engine::HandPredictionSettings prediction;  ///< grasp.source = prediction or oracle
+  engine::GraspPredictionSettings prediction;  ///< grasp.source = prediction or oracle
   std::string policy = "open_loop";
   std::string force_controller = "ideal";
 };
@@ -146,7 +146,7 @@ void visit_trial_fields(V& v, TrialSettings& t) {
   v.choice("grasp.source", t.grasp_source, {"", "", "articulated hands: where the pre-grasp comes from (bounding box, scene.palm_pose, camera prediction, full-knowledge oracle)"},
            {std::pair{"bounding_box", engine::GraspSource::bounding_box}, std::pair{"card", engine::GraspSource::card},
             std::pair{"prediction", engine::GraspSource::prediction}, std::pair{"oracle", engine::GraspSource::oracle}});
-  engine::PalmGraspSettings& g = t.prediction.palm;
+  engine::GraspSearchSettings& g = t.prediction.search;
   v("grasp.margin_m", g.margin_m, {"m", "[0, 0.05]", "least clearance of the pre-grasp hand from table and object (FCL)"});
   v("grasp.directions", g.directions, {"1", "[2, 360]", "grasp-axis directions over a full turn"});
   v("grasp.tilts_rad", g.tilts_rad, {"rad", "1-16 angles within +-1.2", "hand turns about the grasp axis from palm-down (approach directions)"});

@@ -3,10 +3,9 @@
 // link of an articulated hand, one ray body per collision object, built once from its Bullet
 // collision shape and placed by its Bullet pose at every update().
 //
-// Surfaces: boxes and convex hulls as triangles (a hull through Bullet's convex hull of its
-// points), spheres exact, cylinders as 48-sided prisms, compounds by their children, the table
-// plane as a 4 x 4 m square at its height. Collision margins are left out: the mirror is the
-// shapes' core, within the world's margin (WorldSettings) of the surface Bullet collides.
+// Surfaces as shape_surface.h draws them (triangles, exact spheres, 48-sided cylinders, the
+// table plane as a 4 x 4 m square), without collision margins: the mirror is the shapes' core,
+// within the world's margin (WorldSettings) of the surface Bullet collides.
 
 #include "engine/camera/ray_scene.h"
 #include "engine/robot/body_contact.h"

@@ -3,7 +3,6 @@
 #include "engine/camera/depth_frame.h"
 #include "engine/camera/depth_noise.h"
 #include "engine/camera/world_mirror.h"
-#include "engine/field_check.h"
 #include "engine/input_error.h"
 
 #include <cmath>
@@ -64,7 +63,7 @@ std::vector<std::vector<Eigen::Vector3d>> link_points_B(const HandScene& scene, 
 
 /// The object's points in the camera's frame; the frame itself into `out` with keep_frame.
 std::vector<Eigen::Vector3d> camera_points_W(const HandScene& scene, const std::vector<BodyId>& hand,
-                                             const HandPredictionSettings& settings, std::uint64_t seed,
+                                             const GraspPredictionSettings& settings, std::uint64_t seed,
                                              HandPregrasp& out) {
   const CameraView& view = settings.camera;
   WorldMirror mirror(scene.world(), hand);
@@ -86,29 +85,7 @@ std::vector<Eigen::Vector3d> full_surface_W(const HandScene& scene) {
 
 }  // namespace
 
-Eigen::Vector3d CameraView::eye_W() const {
-  const Eigen::Vector3d towards_eye(std::cos(elevation_rad) * std::cos(azimuth_rad),
-                                    std::cos(elevation_rad) * std::sin(azimuth_rad), std::sin(elevation_rad));
-  return Eigen::Vector3d(aim_W.x(), aim_W.y(), 0.0) + distance_m * towards_eye;
-}
-
-double CameraView::edge_allowance_m() const {
-  return kEdgeAllowance_px * distance_m / PinholeIntrinsics::azure_kinect_nfov().fx;
-}
-
-std::vector<std::string> CameraView::validate() const {
-  FieldCheck c("camera");
-  c.require(distance_m >= 0.5 && distance_m <= 3.86, "distance_m", distance_m,
-            "must be within the depth range [0.5, 3.86] m");
-  c.require(elevation_rad >= 0.1 && elevation_rad <= 0.5 * std::numbers::pi, "elevation_rad", elevation_rad,
-            "must be in [0.1, pi/2] rad (looking down at the table)");
-  c.require(std::abs(azimuth_rad) <= 4.0 * std::numbers::pi, "azimuth_rad", azimuth_rad, "must be within +-4 pi");
-  c.require(std::abs(aim_W.x()) <= 1.0, "aim_x_m", aim_W.x(), "must be within 1 m of the target");
-  c.require(std::abs(aim_W.y()) <= 1.0, "aim_y_m", aim_W.y(), "must be within 1 m of the target");
-  return std::move(c).problems();
-}
-
-HandPregrasp predict_hand_pregrasp(const HandSceneSpec& spec, const HandPredictionSettings& settings, bool oracle,
+HandPregrasp predict_hand_pregrasp(const HandSceneSpec& spec, const GraspPredictionSettings& settings, bool oracle,
                                    std::uint64_t seed) {
   HandSceneSpec automatic = spec;
   automatic.palm_pose.clear();
@@ -120,27 +97,12 @@ HandPregrasp predict_hand_pregrasp(const HandSceneSpec& spec, const HandPredicti
   HandPregrasp out;
   const std::vector<Eigen::Vector3d> points_W =
       oracle ? full_surface_W(scene) : camera_points_W(scene, links, settings, seed, out);
-  VisibleObjectEstimate estimate =
-      oracle ? estimate_visible_object(points_W, 0.0, std::nullopt)
-             : estimate_visible_object(points_W, 0.0, settings.camera.eye_W(), settings.camera.edge_allowance_m());
-  if (!estimate.object) {
-    out.no_grasp_reason = estimate.problem;
-    return out;
-  }
-  out.object = std::move(*estimate.object);
-  if (oracle) out.object.com_estimate_W = scene.object_state().T_W_B.translation();
-  out.visible_points = out.object.points_used;
+  if (!estimate_object(points_W, {}, settings.camera, oracle, scene.object_state().T_W_B.translation(), out)) return out;
   try {
     const PregraspClearance clearance(link_points_B(scene, links), 0.0, out.object.shape_W);
-    const PalmPrediction p = predict_palm_grasp(out.object, hand, clearance, settings.palm);
-    out.candidates = p.candidates;
-    out.checked = p.checked;
-    if (!p.chosen) {
-      out.no_grasp_reason = p.no_grasp_reason;
-      return out;
-    }
-    out.chosen = *p.chosen;
-    out.T_W_B = p.chosen->T_W_B;
+    const PalmPrediction p = predict_palm_grasp(out.object, hand, clearance, settings.search);
+    record_choice(p, out);
+    if (p.chosen) out.T_W_B = p.chosen->T_W_B;
   } catch (const std::invalid_argument& e) {
     out.no_grasp_reason = std::string("the object's points give no usable shape: ") + e.what();
   }

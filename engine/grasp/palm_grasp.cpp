@@ -1,6 +1,5 @@
 #include "engine/grasp/palm_grasp.h"
 
-#include "engine/field_check.h"
 #include "engine/frame_align.h"
 
 #include <algorithm>
@@ -29,23 +28,8 @@ PalmCandidate make_candidate(const VisibleObject& object, const HandPregraspGeom
 
 }  // namespace
 
-std::vector<std::string> PalmGraspSettings::validate() const {
-  FieldCheck c("grasp");
-  c.require(margin_m >= 0.0 && margin_m <= 0.05, "margin_m", margin_m, "must be in [0, 0.05] m");
-  c.require(directions >= 2 && directions <= 360, "directions", directions, "must be in [2, 360]");
-  c.require(!tilts_rad.empty() && tilts_rad.size() <= 16, "tilts_rad", static_cast<double>(tilts_rad.size()),
-            "needs 1 to 16 angles");
-  for (const double t : tilts_rad) c.require(std::abs(t) <= 1.2, "tilts_rad", t, "each must be within +-1.2 rad");
-  c.require(!lifts_m.empty() && lifts_m.size() <= 16, "lifts_m", static_cast<double>(lifts_m.size()),
-            "needs 1 to 16 heights");
-  for (const double l : lifts_m) c.require(std::abs(l) <= 0.2, "lifts_m", l, "each must be within +-0.2 m");
-  c.require(com_weight >= 0.0 && com_weight <= 100.0, "com_weight", com_weight, "must be in [0, 100]");
-  c.require(tilt_weight >= 0.0 && tilt_weight <= 100.0, "tilt_weight", tilt_weight, "must be in [0, 100]");
-  return std::move(c).problems();
-}
-
 std::vector<PalmCandidate> palm_candidates(const VisibleObject& object, const HandPregraspGeometry& hand,
-                                           const PalmGraspSettings& settings) {
+                                           const GraspSearchSettings& settings) {
   const double opening_m = hand.axis_B.norm();
   std::vector<PalmCandidate> out;
   for (int k = 0; k < settings.directions; ++k) {
@@ -71,11 +55,10 @@ std::vector<PalmCandidate> palm_candidates(const VisibleObject& object, const Ha
 }
 
 PalmPrediction predict_palm_grasp(const VisibleObject& object, const HandPregraspGeometry& hand,
-                                  const PregraspClearance& clearance, const PalmGraspSettings& settings) {
-  PalmPrediction p;
+                                  const PregraspClearance& clearance, const GraspSearchSettings& settings) {
   const std::vector<PalmCandidate> candidates = palm_candidates(object, hand, settings);
-  p.candidates = static_cast<int>(candidates.size());
   if (candidates.empty()) {
+    PalmPrediction p;
     std::ostringstream why;
     why.precision(3);
     why << "the object is wider than the hand's pre-grasp opening (" << 1e3 * hand.axis_B.norm()
@@ -83,18 +66,8 @@ PalmPrediction predict_palm_grasp(const VisibleObject& object, const HandPregras
     p.no_grasp_reason = why.str();
     return p;
   }
-  for (const PalmCandidate& c : candidates) {
-    ++p.checked;
-    if (clearance.clear_of(c.T_W_B, settings.margin_m)) {
-      p.chosen = c;
-      return p;
-    }
-  }
-  std::ostringstream why;
-  why << "every one of the " << p.candidates << " candidate pre-grasps comes within " << 1e3 * settings.margin_m
-      << " mm of the table or the object";
-  p.no_grasp_reason = why.str();
-  return p;
+  return first_clear(candidates, settings.margin_m,
+                     [&](const PalmCandidate& c) { return clearance.clear_of(c.T_W_B, settings.margin_m); });
 }
 
 }  // namespace griplab::engine

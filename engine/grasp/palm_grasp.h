@@ -21,6 +21,8 @@
 // the first one clear of table and object by more than `margin_m` is the prediction, which is
 // what dropping every colliding candidate and taking the best of the rest gives.
 
+#include "engine/grasp/prediction_steps.h"
+#include "engine/grasp/grasp_search_settings.h"
 #include "engine/grasp/pregrasp_clearance.h"
 #include "engine/grasp/visible_object.h"
 
@@ -39,18 +41,6 @@ struct HandPregraspGeometry {
   Eigen::Vector3d back_B = Eigen::Vector3d::UnitZ();   ///< the palm's back: up in a top grasp
 };
 
-struct PalmGraspSettings {
-  double margin_m = 0.005;
-  int directions = 24;
-  std::vector<double> tilts_rad = {0.0, -0.35, 0.35};
-  std::vector<double> lifts_m = {0.0, 0.01, -0.01, 0.02, 0.03};
-  double com_weight = 0.5;
-  double tilt_weight = 0.1;
-
-  /// Every bad field, named; empty when usable.
-  [[nodiscard]] std::vector<std::string> validate() const;
-};
-
 struct PalmCandidate {
   Eigen::Isometry3d T_W_B = Eigen::Isometry3d::Identity();
   Eigen::Vector3d axis_W = Eigen::Vector3d::UnitX();  ///< unit grasp axis, thumb to fingers
@@ -62,17 +52,12 @@ struct PalmCandidate {
 
 /// Every candidate that fits the opening, best first (ties keep generation order).
 [[nodiscard]] std::vector<PalmCandidate> palm_candidates(const VisibleObject& object, const HandPregraspGeometry& hand,
-                                                         const PalmGraspSettings& settings);
+                                                         const GraspSearchSettings& settings);
 
-struct PalmPrediction {
-  std::optional<PalmCandidate> chosen;
-  std::string no_grasp_reason;  ///< why nothing was chosen ("" with a choice)
-  int candidates = 0;           ///< that fit the opening
-  int checked = 0;              ///< collision-checked before the choice
-};
+using PalmPrediction = GraspChoice<PalmCandidate>;
 
 [[nodiscard]] PalmPrediction predict_palm_grasp(const VisibleObject& object, const HandPregraspGeometry& hand,
                                                 const PregraspClearance& clearance,
-                                                const PalmGraspSettings& settings);
+                                                const GraspSearchSettings& settings);
 
 }  // namespace griplab::engine

@@ -96,15 +96,7 @@ PregraspClearance::PregraspClearance(const std::vector<std::vector<Eigen::Vector
                                      const std::vector<Eigen::Vector3d>& object_W)
     : impl_(std::make_unique<Impl>()) {
   Impl& s = *impl_;
-  for (const std::vector<Eigen::Vector3d>& points : links_B) {
-    if (points.size() < 4) continue;
-    try {
-      s.links.push_back(make_hull(points));
-    } catch (const std::invalid_argument&) {
-      // A flat link (no volume) has nothing the check could use.
-    }
-  }
-  if (s.links.empty()) throw std::invalid_argument("PregraspClearance: no hand link spans a volume");
+  set_links(links_B);
   if (object_W.size() < 4) throw std::invalid_argument("PregraspClearance: fewer than 4 object points");
   s.object = make_hull(object_W);
   s.table = std::make_shared<fcl::Boxd>(2.0 * kTableHalfSize_m, 2.0 * kTableHalfSize_m, 2.0 * kTableHalfThickness_m);
@@ -130,5 +122,19 @@ bool PregraspClearance::clear_of(const Eigen::Isometry3d& T_W_B, double margin_m
 }
 
 int PregraspClearance::link_count() const { return static_cast<int>(impl_->links.size()); }
+
+void PregraspClearance::set_links(const std::vector<std::vector<Eigen::Vector3d>>& links_B) {
+  std::vector<HullShape> links;
+  for (const std::vector<Eigen::Vector3d>& points : links_B) {
+    if (points.size() < 4) continue;
+    try {
+      links.push_back(make_hull(points));
+    } catch (const std::invalid_argument&) {
+      // A flat link (no volume) has nothing the check could use.
+    }
+  }
+  if (links.empty()) throw std::invalid_argument("PregraspClearance: no hand link spans a volume");
+  impl_->links = std::move(links);
+}
 
 }  // namespace griplab::engine

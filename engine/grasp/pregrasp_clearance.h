@@ -42,6 +42,9 @@ class PregraspClearance {
   /// links whose bounding spheres are that far apart are not queried).
   [[nodiscard]] bool clear_of(const Eigen::Isometry3d& T_W_B, double margin_m) const;
   [[nodiscard]] int link_count() const;
+  /// Replaces the hand's links (a jaw at another opening), keeping table and object. Throws
+  /// as the constructor does when nothing is left of the hand.
+  void set_links(const std::vector<std::vector<Eigen::Vector3d>>& links_B);
 
  private:
   struct Impl;

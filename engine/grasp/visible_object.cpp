@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 namespace griplab::engine {
 namespace {
@@ -81,11 +82,19 @@ double width_along(const std::vector<Eigen::Vector3d>& points, const Eigen::Vect
 }
 
 VisibleObjectEstimate estimate_visible_object(std::span<const Eigen::Vector3d> points_W, double table_z_m,
-                                              const std::optional<Eigen::Vector3d>& eye_W, double edge_allowance_m) {
-  std::vector<Eigen::Vector3d> seen;
+                                              const std::optional<Eigen::Vector3d>& eye_W, double edge_allowance_m,
+                                              std::span<const Eigen::Vector3d> normals_W) {
+  if (!normals_W.empty() && normals_W.size() != points_W.size()) {
+    throw std::invalid_argument("estimate_visible_object: one normal per point, or none");
+  }
+  std::vector<Eigen::Vector3d> seen, seen_normals;
   seen.reserve(points_W.size());
-  for (const Eigen::Vector3d& p : points_W) {
-    if (p.allFinite() && p.z() >= table_z_m - kBelowTableTolerance_m) seen.push_back(p);
+  for (std::size_t i = 0; i < points_W.size(); ++i) {
+    const Eigen::Vector3d& p = points_W[i];
+    if (!p.allFinite() || p.z() < table_z_m - kBelowTableTolerance_m) continue;
+    seen.push_back(p);
+    const Eigen::Vector3d n = normals_W.empty() ? Eigen::Vector3d::Zero() : normals_W[i];
+    seen_normals.push_back(n.allFinite() ? n : Eigen::Vector3d::Zero());
   }
   if (seen.size() < kMinVisiblePoints) {
     return {std::nullopt, "the camera saw " + std::to_string(seen.size()) + " points of the object (at least " +
@@ -96,17 +105,22 @@ VisibleObjectEstimate estimate_visible_object(std::span<const Eigen::Vector3d> p
   for (const Eigen::Vector3d& p : seen) v.centroid_W += p;
   v.centroid_W /= static_cast<double>(seen.size());
   v.shape_W = seen;
+  v.shape_normals_W = seen_normals;
+  v.completed = eye_W.has_value();
   if (eye_W) {
     const Eigen::Vector2d centre_xy = completion_axis(seen, *eye_W);
     for (const Eigen::Vector3d& p : seen) {
       v.shape_W.emplace_back(2.0 * centre_xy.x() - p.x(), 2.0 * centre_xy.y() - p.y(), p.z());
     }
+    for (const Eigen::Vector3d& n : seen_normals) v.shape_normals_W.emplace_back(-n.x(), -n.y(), n.z());
     for (Eigen::Vector3d& p : v.shape_W) {
       const Eigen::Vector2d out = p.head<2>() - centre_xy;
       if (out.norm() > 1e-9) p.head<2>() += edge_allowance_m * out.normalized();
     }
     const std::size_t upper = v.shape_W.size();
+    v.shape_W.reserve(2 * upper);  // the loop reads elements it copies
     for (std::size_t i = 0; i < upper; ++i) v.shape_W.emplace_back(v.shape_W[i].x(), v.shape_W[i].y(), table_z_m);
+    v.shape_normals_W.resize(v.shape_W.size(), Eigen::Vector3d::Zero());
   }
   const Eigen::Matrix3d R_W_F = footprint_axes(v.shape_W);
   const Eigen::Vector2d origin_xy = footprint_centre(v.shape_W, R_W_F, v.half_extent_F);

@@ -43,7 +43,11 @@ struct VisibleObject {
   Eigen::Vector3d centroid_W = Eigen::Vector3d::Zero();     ///< of the finite input points
   Eigen::Vector3d com_estimate_W = Eigen::Vector3d::Zero();
   std::vector<Eigen::Vector3d> shape_W;                     ///< completed (or given) points
+  /// Per point of shape_W, its surface normal where one was given (turned with a turned
+  /// point), zero where unknown (the table projections, or no normals given).
+  std::vector<Eigen::Vector3d> shape_normals_W;
   std::size_t points_used = 0;                              ///< finite points above the table
+  bool completed = false;                                   ///< from one view: its back is a guess
 };
 
 struct VisibleObjectEstimate {
@@ -53,11 +57,13 @@ struct VisibleObjectEstimate {
 
 /// Estimates the object from `points_W` (non-finite points and points below the table are
 /// skipped and counted out) standing on the table at height `table_z_m`, seen from `eye_W`
-/// (completed, header) or known in full (no eye).
+/// (completed, header) or known in full (no eye). `normals_W`, if not empty, has one normal
+/// per point (zero: unknown).
 [[nodiscard]] VisibleObjectEstimate estimate_visible_object(std::span<const Eigen::Vector3d> points_W,
                                                             double table_z_m,
                                                             const std::optional<Eigen::Vector3d>& eye_W,
-                                                            double edge_allowance_m = 0.0);
+                                                            double edge_allowance_m = 0.0,
+                                                            std::span<const Eigen::Vector3d> normals_W = {});
 
 /// Width of `points` along the horizontal unit direction `d_W` (max - min of p . d) [m].
 [[nodiscard]] double width_along(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& d_W);

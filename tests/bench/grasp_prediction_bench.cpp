@@ -1,4 +1,5 @@
-// Cost of the prediction stage for the LEAP Hand (engine/grasp/hand_pregrasp.h) per trial, and
+// Cost of the prediction stage per trial for the LEAP Hand (engine/grasp/hand_pregrasp.h) and
+// the pinch gripper (pinch_pregrasp.h: its scene, the frame, normals, the jaw's candidates), and
 // of its parts: building the trial's scene (which every trial does anyway), and the prediction
 // from that scene (mirror, one noisy Azure Kinect frame, segmentation, object estimate, FCL
 // hulls of the hand and the object, candidates checked best first). Objects: the YCB apple
@@ -8,6 +9,7 @@
 //   build/tests/grasp_prediction_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 
 #include "engine/grasp/hand_pregrasp.h"
+#include "engine/grasp/pinch_pregrasp.h"
 #include "engine/prepared_mesh.h"
 #include "experiments/hand_card.h"
 
@@ -54,7 +56,7 @@ void BM_PredictHandPregrasp(benchmark::State& state) {
   const HandSceneSpec spec = leap_over(kScans[state.range(0)]);
   int checked = 0;
   for (auto _ : state) {
-    const HandPregrasp p = predict_hand_pregrasp(spec, HandPredictionSettings{}, false, 5);
+    const HandPregrasp p = predict_hand_pregrasp(spec, GraspPredictionSettings{}, false, 5);
     checked = p.checked;
     benchmark::DoNotOptimize(p.T_W_B);
   }
@@ -62,6 +64,21 @@ void BM_PredictHandPregrasp(benchmark::State& state) {
   state.SetLabel(kScans[state.range(0)]);
 }
 BENCHMARK(BM_PredictHandPregrasp)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
+
+void BM_PredictPinchPregrasp(benchmark::State& state) {
+  SceneSpec spec;
+  spec.object = leap_over(kScans[state.range(0)]).object;
+  spec.object_yaw_rad = 0.4;
+  int checked = 0;
+  for (auto _ : state) {
+    const PinchPregraspResult p = predict_pinch_pregrasp(spec, GraspPredictionSettings{}, false, 5);
+    checked = p.checked;
+    benchmark::DoNotOptimize(p.pregrasp);
+  }
+  state.counters["checked"] = checked;
+  state.SetLabel(kScans[state.range(0)]);
+}
+BENCHMARK(BM_PredictPinchPregrasp)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

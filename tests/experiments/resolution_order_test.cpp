@@ -88,5 +88,22 @@ TEST(Resolution, ARelativeDrawStaysWithinItsBounds) {
   EXPECT_TRUE(high) << "+-50 % around grid points of 0.1-0.3 kg reaches the upper bound";
 }
 
+// The egg card is a mesh: a shape from --set or the file wins over the card's mesh, a mesh from
+// --set over the file's shape.
+TEST(Resolution, AShapeOrMeshFromAStrongerSourceDecidesTheShape) {
+  const test::TempDir dir;
+  const auto file = write_experiment_file(dir, kBase);
+  EXPECT_EQ(Experiment(load_experiment(file, {})).resolve(0).inputs.scene.object.shape, engine::ShapeKind::mesh);
+  const Experiment boxed(load_experiment(file, {"object.shape=box", "object.size_m=[0.05, 0.05, 0.05]"}));
+  EXPECT_EQ(boxed.resolve(0).inputs.scene.object.shape, engine::ShapeKind::box);
+  std::string box_text = kBase;
+  box_text.replace(box_text.find("mu = 0.7"), 8, "mu = 0.7\nshape = \"box\"\nsize_m = [0.05, 0.05, 0.05]");
+  const auto boxed_file = write_experiment_file(dir, box_text);
+  EXPECT_EQ(Experiment(load_experiment(boxed_file, {})).resolve(0).inputs.scene.object.shape, engine::ShapeKind::box);
+  const std::string egg = std::string(GRIPLAB_SOURCE_DIR) + "/assets/meshes/egg.obj";
+  const Experiment meshed(load_experiment(boxed_file, {"object.mesh=" + egg}));
+  EXPECT_EQ(meshed.resolve(0).inputs.scene.object.shape, engine::ShapeKind::mesh);
+}
+
 }  // namespace
 }  // namespace griplab::experiments

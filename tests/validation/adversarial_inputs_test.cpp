@@ -190,7 +190,8 @@ TEST_F(AdversarialInputs, NumbersAndSizes) {
 }
 
 TEST_F(AdversarialInputs, GraspSourcesAndTheirSettings) {
-  expect_refused({"check", "critical_mu", "--set", "grasp.source=prediction"}, "grasp.source");
+  expect_refused({"check", "critical_mu", "--set", "grasp.source=card"}, "grasp.source");
+  expect_refused({"check", "critical_mu", "--set", "object.mesh="}, "object.mesh");
   expect_refused({"check", "leap_static_hold", "--set", "grasp.source=card"}, "scene.palm_pose");
   expect_refused({"check", "leap_static_hold", "--set", "scene.palm_pose=[0, 0, 0.1, 0, 0, 0]"}, "grasp.source");
   expect_refused({"check", "leap_static_hold", "--set", "grasp.source=camera"}, "grasp.source");
