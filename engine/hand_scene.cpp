@@ -1,6 +1,7 @@
 #include "engine/hand_scene.h"
 
 #include "engine/bullet_object_shape.h"
+#include "engine/camera/world_mirror.h"
 #include "engine/field_check.h"
 #include "engine/frame_align.h"
 #include "engine/input_error.h"
@@ -245,6 +246,21 @@ void HandScene::step() {
 }
 
 double HandScene::time_s() const { return impl_->world.time_s(); }
+
+std::vector<BodySurface> HandScene::body_surfaces() const {
+  const Impl& s = *impl_;
+  std::vector<BodySurface> out;
+  for (std::size_t id = 0; id < s.world.internals().bodies.size(); ++id) {
+    const BodyId body{static_cast<int>(id)};
+    if (s.world.internals().bodies[id] == nullptr) continue;
+    BodySurface b{collision_surface(s.world, body), collision_pose_W(s.world, body), BodyRole::hand};
+    if (body == s.world.table()) b.role = BodyRole::table;
+    if (body == s.object) b.role = BodyRole::target;
+    if (std::find(s.other_ids.begin(), s.other_ids.end(), body) != s.other_ids.end()) b.role = BodyRole::other_object;
+    out.push_back(std::move(b));
+  }
+  return out;
+}
 double HandScene::time_step_s() const { return impl_->world.time_step_s(); }
 
 void HandScene::set_hand_target(const Eigen::Isometry3d& T_W_H) {

@@ -96,6 +96,7 @@ class HandScene final : public Scene {
   [[nodiscard]] double table_normal_force_N() const override;
   [[nodiscard]] std::string failure() const override;
   [[nodiscard]] double physics_wall_s() const override;
+  [[nodiscard]] std::vector<BodySurface> body_surfaces() const override;
 
   // The articulated hand's own commands and state.
   [[nodiscard]] const HandCardSpec& card() const;

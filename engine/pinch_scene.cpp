@@ -629,6 +629,26 @@ void PinchScene::step() { impl_->step(); }
 double PinchScene::time_s() const { return impl_->time_s; }
 double PinchScene::time_step_s() const { return impl_->spec.world.time_step_s; }
 const ObjectGeometry& PinchScene::object_geometry() const { return impl_->geometry; }
+std::vector<BodySurface> PinchScene::body_surfaces() const {
+  const Impl& s = *impl_;
+  std::vector<BodySurface> out;
+  const auto add = [&](const btRigidBody* body, BodyRole role) {
+    BodySurface b;
+    append_shape_surface(*body->getCollisionShape(), Eigen::Isometry3d::Identity(), b.surface_B);
+    b.T_W_B = to_eigen(body->getWorldTransform());
+    b.role = role;
+    out.push_back(std::move(b));
+  };
+  add(s.table, BodyRole::table);
+  add(s.object, BodyRole::target);
+  add(s.palm, BodyRole::hand);
+  for (int pad = 0; pad < 2; ++pad) {
+    add(s.pads[pad], BodyRole::hand);
+    if (s.fingers[pad] != s.pads[pad]) add(s.fingers[pad], BodyRole::hand);
+  }
+  return out;
+}
+
 RayBodyGeometry PinchScene::object_surface_B() const {
   RayBodyGeometry g;
   append_shape_surface(*impl_->object->getCollisionShape(), Eigen::Isometry3d::Identity(), g);

@@ -97,6 +97,8 @@ class PinchScene final : public Scene {
   [[nodiscard]] double table_normal_force_N() const override;
   [[nodiscard]] std::string failure() const override;
   [[nodiscard]] double physics_wall_s() const override;
+  /// The table, the object, the pads (and shear-compliant pads' fingers) and the palm.
+  [[nodiscard]] std::vector<BodySurface> body_surfaces() const override;
 
   // The parallel jaw's own commands and state.
   void command_fingers(const FingerCommand& command);

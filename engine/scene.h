@@ -9,6 +9,7 @@
 // for the pinch pads, the pad frame P of contact_record.h). All readings are ideal (no noise,
 // no rate): sensor models (tactile_pad.h, wrist_load_cell.h) are applied by the trial loop.
 
+#include "engine/camera/ray_scene.h"
 #include "engine/contact_record.h"
 #include "engine/wrench.h"
 
@@ -18,6 +19,16 @@
 #include <vector>
 
 namespace griplab::engine {
+
+/// What a body is to a picture of the scene.
+enum class BodyRole { table, target, other_object, hand };
+
+/// One body's surface (frame B) and pose after the last step, for pictures.
+struct BodySurface {
+  RayBodyGeometry surface_B;
+  Eigen::Isometry3d T_W_B = Eigen::Isometry3d::Identity();
+  BodyRole role = BodyRole::hand;
+};
 
 struct BodyState {
   Eigen::Isometry3d T_W_B = Eigen::Isometry3d::Identity();  ///< body (centre of mass) pose
@@ -65,6 +76,9 @@ class Scene {
   [[nodiscard]] virtual std::string failure() const = 0;
   /// Wall time spent inside the physics engine's step since construction [s] (benchmarks).
   [[nodiscard]] virtual double physics_wall_s() const = 0;
+  /// Every visible body's surface and pose after the last step (camera/ray_scene.h), for
+  /// pictures: collision shapes without their margins, and the hand's parts that do not collide.
+  [[nodiscard]] virtual std::vector<BodySurface> body_surfaces() const = 0;
 
  protected:
   Scene() = default;

@@ -172,6 +172,7 @@ bool PinchLift::after_step(long k) {
 void PinchLift::emit_trace() {
   const engine::WristReading& wrist = sensors_.wrist();
   TraceSample s;
+  s.scene = &scene_;
   s.t_s = scene_.time_s();
   s.phase = phase_name(phase_);
   s.wrist_f_S = wrist.wrench.f_S;

@@ -39,6 +39,9 @@ struct TraceSample {
   Eigen::Vector3d object_p_W = Eigen::Vector3d::Zero();
   Eigen::Vector3d hand_p_W = Eigen::Vector3d::Zero();
   double slip_mm = 0.0;
+  /// The live scene, for observers that need more than this sample (snapshots); valid only
+  /// during the call.
+  const engine::PinchScene* scene = nullptr;
 };
 
 using TraceSink = std::function<void(const TraceSample&)>;

@@ -1,7 +1,7 @@
 #include "experiments/snapshot.h"
 
 #include "engine/camera/depth_frame.h"
-#include "engine/camera/world_mirror.h"
+#include "engine/grasp/pinch_pregrasp.h"
 #include "engine/input_error.h"
 #include "experiments/number_format.h"
 #include "experiments/png_image.h"
@@ -13,6 +13,7 @@
 #include <numbers>
 #include <limits>
 #include <optional>
+#include <span>
 #include <string_view>
 
 namespace griplab::experiments {
@@ -59,14 +60,22 @@ Eigen::Vector3d light_direction_W(const engine::PinholeCamera& camera) {
   return -(camera.T_W_C.linear() * Eigen::Vector3d(0.3, -0.8, -1.0)).normalized();
 }
 
-/// Diffuse shading of a depth frame: each body's colour times (ambient + its light).
-RgbImage shade(const engine::DepthFrame& f, const engine::PinholeCamera& camera, const engine::WorldMirror& mirror,
-               const engine::HandScene& scene) {
+/// The colour of a body in a picture.
+Colour colour_of(engine::BodyRole role) {
+  switch (role) {
+    case engine::BodyRole::table: return kTable;
+    case engine::BodyRole::target: return kObject;
+    case engine::BodyRole::other_object: return kOtherObject;
+    case engine::BodyRole::hand: return kHand;
+  }
+  return kHand;
+}
+
+/// Diffuse shading of a depth frame: each body's colour (by its role, `roles[ray body]`) times
+/// (ambient + its light).
+RgbImage shade(const engine::DepthFrame& f, const engine::PinholeCamera& camera,
+               const std::vector<engine::BodyRole>& roles) {
   const Eigen::Vector3d light_W = light_direction_W(camera);
-  const int object = mirror.ray_body_of(scene.object_body());
-  const int table = mirror.ray_body_of(scene.world().table());
-  std::vector<int> others;
-  for (int i = 0; i < scene.other_object_count(); ++i) others.push_back(mirror.ray_body_of(scene.other_body(i)));
   RgbImage image(f.width, f.height);
   for (int v = 0; v < f.height; ++v) {
     for (int u = 0; u < f.width; ++u) {
@@ -75,8 +84,7 @@ RgbImage shade(const engine::DepthFrame& f, const engine::PinholeCamera& camera,
       Colour c = kSky;
       double light = 1.0;
       if (b != engine::RayScene::kNoBody) {
-        const auto among = [b](const std::vector<int>& ids) { return std::find(ids.begin(), ids.end(), b) != ids.end(); };
-        c = b == object ? kObject : b == table ? kTable : among(others) ? kOtherObject : kHand;
+        c = colour_of(roles[static_cast<std::size_t>(b)]);
         light = 0.3 + 0.7 * std::abs(f.normal_W[i].dot(light_W));
       }
       std::uint8_t* p = image.pixel(u, v);
@@ -88,14 +96,14 @@ RgbImage shade(const engine::DepthFrame& f, const engine::PinholeCamera& camera,
   return image;
 }
 
-/// Each fingertip's force on the object as a bar from its centre of pressure (header), in a
-/// scene of its own.
-void add_force_bars(engine::RayScene& scene, const HandTraceSample& s) {
-  for (std::size_t f = 0; f < s.tactile.size(); ++f) {
-    const engine::PadTotals& t = s.tactile[f];
+/// Each tactile sensor's force on the object as a bar from its centre of pressure (header), in
+/// a scene of its own.
+void add_force_bars(engine::RayScene& rays, const engine::Scene& scene, std::span<const engine::PadTotals> tactile) {
+  for (std::size_t f = 0; f < tactile.size(); ++f) {
+    const engine::PadTotals& t = tactile[f];
     const Eigen::Vector3d f_T(-t.shear_P.x(), -t.shear_P.y(), t.normal_N);
     if (f_T.norm() < kLeastDrawnForce_N) continue;
-    const Eigen::Isometry3d T_W_T = s.scene->tactile_pose_W(static_cast<int>(f));
+    const Eigen::Isometry3d T_W_T = scene.tactile_pose_W(static_cast<int>(f));
     const Eigen::Vector3d along_W = T_W_T.linear() * f_T.normalized();
     const double length_m = kForceBar_m_per_N * f_T.norm();
     Eigen::Isometry3d T_W_bar = Eigen::Isometry3d::Identity();
@@ -103,15 +111,16 @@ void add_force_bars(engine::RayScene& scene, const HandTraceSample& s) {
     T_W_bar.translation() = T_W_T * t.cop_P + 0.5 * length_m * along_W;
     engine::RayBodyGeometry g;
     g.add_box(T_W_bar, Eigen::Vector3d(kForceBarWidth_m, kForceBarWidth_m, length_m));
-    scene.add_body(g);
+    rays.add_body(g);
   }
 }
 
 /// The force bars over `image`, seen through whatever hides them (inside the object or a
 /// fingertip), lit as the scene is.
-void overlay_force_bars(const HandTraceSample& s, const engine::PinholeCamera& camera, RgbImage& image) {
+void overlay_force_bars(const engine::Scene& scene, std::span<const engine::PadTotals> tactile,
+                        const engine::PinholeCamera& camera, RgbImage& image) {
   engine::RayScene bars;
-  add_force_bars(bars, s);
+  add_force_bars(bars, scene, tactile);
   if (bars.body_count() == 0) return;
   const engine::DepthFrame f = engine::capture_depth(bars, camera);
   const Eigen::Vector3d light_W = light_direction_W(camera);
@@ -126,25 +135,42 @@ void overlay_force_bars(const HandTraceSample& s, const engine::PinholeCamera& c
   }
 }
 
-/// Draws one trial's scene at chosen samples, each through a fresh mirror of its world, from
-/// a camera aimed at where the object was at the first sample.
+/// A pinch sample's pad readings as the hand's (no centre of pressure: the pad centre).
+std::vector<engine::PadTotals> pad_readings(const TraceSample& s) {
+  std::vector<engine::PadTotals> pads(2);
+  for (std::size_t p = 0; p < 2; ++p) {
+    pads[p].normal_N = s.pad_normal_N[p];
+    pads[p].shear_P = s.pad_shear_P[p];
+  }
+  return pads;
+}
+
+/// Draws one trial's scene at chosen samples from a camera aimed at where the object was at
+/// the first sample.
 class SceneDrawer {
  public:
   explicit SceneDrawer(const SnapshotOptions& options) : options_(options) {}
 
-  /// Aims the camera at the first sample it is given.
-  void aim(const HandTraceSample& s) {
-    if (!camera_) camera_ = snapshot_camera(s.scene->object_state().T_W_B.translation());
+  /// Aims the camera at the first scene it is given.
+  void aim(const engine::Scene& scene) {
+    if (!camera_) camera_ = snapshot_camera(scene.object_state().T_W_B.translation());
   }
-  void draw(const HandTraceSample& s, const fs::path& file, SnapshotResult& r) {
-    aim(s);
-    engine::WorldMirror mirror(s.scene->world());
-    const engine::DepthFrame frame = engine::capture_depth(mirror.scene(), *camera_);
-    RgbImage image = shade(frame, *camera_, mirror, *s.scene);
-    if (options_.forces) overlay_force_bars(s, *camera_, image);
+  void draw(const engine::Scene& scene, std::span<const engine::PadTotals> tactile, double t_s, const fs::path& file,
+            SnapshotResult& r) {
+    aim(scene);
+    engine::RayScene rays;
+    std::vector<engine::BodyRole> roles;
+    for (const engine::BodySurface& b : scene.body_surfaces()) {
+      if (b.surface_B.empty()) continue;
+      rays.set_pose(rays.add_body(b.surface_B), b.T_W_B);
+      roles.push_back(b.role);
+    }
+    const engine::DepthFrame frame = engine::capture_depth(rays, *camera_);
+    RgbImage image = shade(frame, *camera_, roles);
+    if (options_.forces) overlay_force_bars(scene, tactile, *camera_, image);
     write_png(image, file);
     r.images.push_back(file);
-    r.taken_at_s.push_back(s.t_s);
+    r.taken_at_s.push_back(t_s);
   }
 
  private:
@@ -155,22 +181,13 @@ class SceneDrawer {
 /// Refuses what write_snapshots refuses before any run, and makes `dir`.
 void check_snapshot_trial(const Experiment& experiment, std::uint64_t trial, const fs::path& dir) {
   check_trace_trial(experiment, trial);
-  if (!experiment.resolve(trial).hand_model) {
-    throw InputError("snapshot: trial " + std::to_string(trial) +
-                     " uses the pinch gripper; snapshots are drawn for articulated hands (hand.card = leap_hand)");
-  }
   std::error_code error;
   fs::create_directories(dir, error);
   if (error) throw InputError(dir.string() + ": cannot create the directory: " + error.message());
 }
 
-/// What the prediction's camera saw (header), or nothing for another grasp source.
-void write_camera_view(const Experiment& experiment, std::uint64_t trial, const fs::path& file, SnapshotResult& r) {
-  HandTrialInputs in = hand_trial_inputs(experiment.resolve(trial));
-  if (in.grasp_source != engine::GraspSource::prediction) return;
-  in.prediction.keep_frame = true;
-  const engine::HandPregrasp p = engine::predict_hand_pregrasp(in.scene, in.prediction, false, camera_noise_seed(in.seed));
-  const engine::DepthFrame& f = *p.frame;
+/// A depth frame as a picture (header): grey by depth, the object orange, no return black.
+RgbImage depth_picture(const engine::DepthFrame& f, int object_ray_body) {
   double near_m = std::numeric_limits<double>::infinity(), far_m = -near_m;
   for (const double z : f.depth_m) {
     if (std::isnan(z)) continue;
@@ -185,14 +202,44 @@ void write_camera_view(const Experiment& experiment, std::uint64_t trial, const 
       const double z = f.depth_m[i];
       const double grey = std::isnan(z) ? 0.0 : 0.25 + 0.75 * (z - near_m) / span_m;
       Colour c = {grey, grey, grey};
-      if (!std::isnan(z) && f.body[i] == p.object_ray_body) c = kObject;
+      if (!std::isnan(z) && f.body[i] == object_ray_body) c = kObject;
       std::uint8_t* px = image.pixel(u, v);
       for (std::size_t k = 0; k < 3; ++k) px[k] = static_cast<std::uint8_t>(std::lround(255.0 * c[k]));
     }
   }
-  write_png(image, file);
+  return image;
+}
+
+/// What the prediction's camera saw (header), or nothing for another grasp source.
+void write_camera_view(const Experiment& experiment, std::uint64_t trial, const fs::path& file, SnapshotResult& r) {
+  const ResolvedTrial resolved = experiment.resolve(trial);
+  if (resolved.inputs.grasp_source != engine::GraspSource::prediction) return;
+  engine::GraspPredictionSettings settings = resolved.inputs.prediction;
+  settings.keep_frame = true;
+  const std::uint64_t seed = camera_noise_seed(resolved.inputs.seed);
+  if (resolved.hand_model) {
+    const HandTrialInputs in = hand_trial_inputs(resolved);
+    const engine::HandPregrasp p = engine::predict_hand_pregrasp(in.scene, settings, false, seed);
+    write_png(depth_picture(*p.frame, p.object_ray_body), file);
+  } else {
+    const engine::PinchPregraspResult p = engine::predict_pinch_pregrasp(resolved.inputs.scene, settings, false, seed);
+    write_png(depth_picture(*p.frame, p.object_ray_body), file);
+  }
   r.images.push_back(file);
   r.taken_at_s.push_back(std::numeric_limits<double>::quiet_NaN());
+}
+
+/// Runs `trial` again and calls `draw(scene, tactile readings, t_s, phase)` for each sample,
+/// whichever hand it has.
+template <class Draw>
+TrialRow run_drawing(const Experiment& experiment, std::uint64_t trial, Draw draw) {
+  const auto on_pinch = [&](const TraceSample& s) {
+    if (s.scene != nullptr) draw(*s.scene, pad_readings(s), s.t_s, s.phase);
+  };
+  const auto on_hand = [&](const HandTraceSample& s) {
+    if (s.scene != nullptr) draw(*s.scene, s.tactile, s.t_s, s.phase);
+  };
+  return experiment.run_traced(trial, on_pinch, on_hand);
 }
 
 }  // namespace
@@ -204,14 +251,13 @@ SnapshotResult write_snapshots(const Experiment& experiment, std::uint64_t trial
   SnapshotResult r;
   SceneDrawer drawer(options);
   std::size_t next = 0;
-  const auto observe = [&](const HandTraceSample& s) {
-    if (s.scene == nullptr) return;
-    drawer.aim(s);
-    if (next >= at_s.size() || s.t_s + 1e-9 < at_s[next]) return;
-    drawer.draw(s, dir / ("trial-" + std::to_string(trial) + "-t" + format_number(at_s[next]) + ".png"), r);
+  r.row = run_drawing(experiment, trial, [&](const engine::Scene& scene, std::span<const engine::PadTotals> tactile,
+                                             double t_s, const char*) {
+    drawer.aim(scene);
+    if (next >= at_s.size() || t_s + 1e-9 < at_s[next]) return;
+    drawer.draw(scene, tactile, t_s, dir / ("trial-" + std::to_string(trial) + "-t" + format_number(at_s[next]) + ".png"), r);
     ++next;
-  };
-  r.row = experiment.run_traced(trial, {}, observe);
+  });
   return r;
 }
 
@@ -225,18 +271,17 @@ SnapshotResult write_stage_snapshots(const Experiment& experiment, std::uint64_t
   constexpr std::array<std::pair<const char*, const char*>, 4> kStages = {
       {{"", "pregrasp"}, {"lift", "lift"}, {"hold", "hold"}, {"done", "end"}}};
   std::size_t next = 0;
-  const auto observe = [&](const HandTraceSample& s) {
-    if (s.scene == nullptr) return;
+  r.row = run_drawing(experiment, trial, [&](const engine::Scene& scene, std::span<const engine::PadTotals> tactile,
+                                             double t_s, const char* phase) {
     // The first sample is the pre-grasp; later stages at their phase's first sample, skipping
     // stages a trial never reaches (one that ends before the lift still gets its end).
     for (std::size_t k = next; k < kStages.size(); ++k) {
-      if (k > 0 && std::string_view(s.phase) != kStages[k].first) continue;
-      drawer.draw(s, dir / (stem + kStages[k].second + ".png"), r);
+      if (k > 0 && std::string_view(phase) != kStages[k].first) continue;
+      drawer.draw(scene, tactile, t_s, dir / (stem + kStages[k].second + ".png"), r);
       next = k + 1;
       return;
     }
-  };
-  r.row = experiment.run_traced(trial, {}, observe);
+  });
   return r;
 }
 

@@ -13,18 +13,23 @@ constexpr double kTableHalfSize_m = 2.0;
 constexpr double kTableThickness_m = 0.01;
 constexpr double kWaitingHeight_m = 1.0;
 
-/// The object's points and estimated normals as the camera sees it on the table.
-OrientedCloud camera_cloud(const PinchScene& scene, const CameraView& view, std::uint64_t seed) {
+/// The object's points and estimated normals as the camera sees it on the table; the frame
+/// into `out` with keep_frame.
+OrientedCloud camera_cloud(const PinchScene& scene, const GraspPredictionSettings& settings, std::uint64_t seed,
+                           PinchPregraspResult& out) {
+  const CameraView& view = settings.camera;
   RayScene rays;
   const int table = rays.add_box(Eigen::Vector3d(2.0 * kTableHalfSize_m, 2.0 * kTableHalfSize_m, kTableThickness_m));
   rays.set_pose(table, Eigen::Isometry3d(Eigen::Translation3d(0.0, 0.0, -0.5 * kTableThickness_m)));
   const int object = rays.add_body(scene.object_surface_B());
   rays.set_pose(object, scene.object_state().T_W_B);
-  PinholeCamera camera;
-  camera.look_at(view.eye_W(), Eigen::Vector3d(view.aim_W.x(), view.aim_W.y(), 0.0));
-  DepthFrame frame = capture_depth(rays, camera);
-  if (view.noise) frame = with_noise(frame, camera, DepthNoise{}, seed);
-  return segmented_cloud(frame, camera, object);
+  out.camera.look_at(view.eye_W(), Eigen::Vector3d(view.aim_W.x(), view.aim_W.y(), 0.0));
+  DepthFrame frame = capture_depth(rays, out.camera);
+  if (view.noise) frame = with_noise(frame, out.camera, DepthNoise{}, seed);
+  out.object_ray_body = object;
+  OrientedCloud cloud = segmented_cloud(frame, out.camera, object);
+  if (settings.keep_frame) out.frame = std::move(frame);
+  return cloud;
 }
 
 /// The object's convex hull vertices, world frame, each with the area-weighted mean normal of
@@ -59,7 +64,7 @@ PinchPregraspResult predict_pinch_pregrasp(const SceneSpec& spec, const GraspPre
   const PinchScene scene(waiting);
   PinchPregraspResult out;
   try {
-    const OrientedCloud cloud = oracle ? full_surface(scene) : camera_cloud(scene, camera, seed);
+    const OrientedCloud cloud = oracle ? full_surface(scene) : camera_cloud(scene, settings, seed, out);
     if (!estimate_object(cloud.points_W, cloud.normals_W, camera, oracle, scene.object_state().T_W_B.translation(), out)) {
       return out;
     }

@@ -25,6 +25,9 @@ struct PinchPregraspResult {
   int checked = 0;
   PinchCandidate chosen;
   VisibleObject object;
+  std::optional<DepthFrame> frame;  ///< the camera's (noisy) frame, with keep_frame
+  PinholeCamera camera;             ///< the camera that took it
+  int object_ray_body = -1;         ///< the object's id in frame.body
 };
 
 /// Predicts `spec`'s pre-grasp (its own pregrasp is ignored); `seed` draws the depth noise.

@@ -1,6 +1,6 @@
 // Pictures of a trial (experiments/snapshot.h): one PNG per requested time, readable, of the
-// camera's size, showing the object (its colour) under the hand; the trial's row is the run's;
-// the pinch gripper and bad times are refused. Stage pictures: the camera's view for a
+// camera's size, showing the object (its colour) under the hand, for the LEAP Hand and the pinch
+// gripper; the trial's row is the run's; bad times are refused. Stage pictures: the camera's view for a
 // predicted grasp, then the pre-grasp, lift, hold and end; force bars appear where the
 // fingertips press.
 
@@ -73,10 +73,20 @@ TEST(Snapshot, StagePicturesOfAPredictedGraspBeginWithTheCamerasView) {
   EXPECT_GT(red_pixels(read_png(r.images[3])), 20) << "the fingertips press while it is held";
 }
 
-TEST(Snapshot, RefusesThePinchGripperAndBadTimes) {
+TEST(Snapshot, DrawsThePinchGripperWithItsPadForces) {
   const Experiment pinch(load_experiment(kExperiments / "smoke.toml", {}));
   test::TempDir dir;
-  EXPECT_THROW((void)write_snapshots(pinch, 0, {1.0}, dir.path()), InputError);
+  const SnapshotResult r = write_stage_snapshots(pinch, 1, dir.path(), {.forces = true});
+  ASSERT_EQ(r.images.size(), 3u) << "pre-grasp, lift, hold: no camera for the bounding-box grasp, and the "
+                                    "pinch trial's last sample is its hold";
+  EXPECT_EQ(r.row.outcome, pinch.run(1).outcome);
+  EXPECT_GT(orange_pixels(read_png(r.images[0])), 500) << "the muffin";
+  EXPECT_EQ(red_pixels(read_png(r.images[0])), 0) << "open pads press nothing";
+  EXPECT_GT(red_pixels(read_png(r.images[2])), 20) << "the pads grip while it is held";
+}
+
+TEST(Snapshot, RefusesBadTimes) {
+  test::TempDir dir;
   const Experiment hand(load_experiment(kExperiments / "leap_static_hold.toml", {}));
   for (const std::vector<double>& bad : {std::vector<double>{}, {2.0, 1.0}, {-1.0}, {std::nan("")}}) {
     EXPECT_THROW((void)write_snapshots(hand, 0, bad, dir.path()), InputError);
