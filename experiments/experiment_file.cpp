@@ -403,8 +403,9 @@ ExperimentFile load_experiment(const std::filesystem::path& path,
   ExperimentFile e;
   e.path = path;
   e.name = path.stem().string();
-  std::array<TrialList, 2> lists = {TrialList{kTraceTrialsKey, "traced", e.trace_trials, e.trace_trials_dropped},
-                                     TrialList{kSnapshotTrialsKey, "drawn", e.snapshot_trials, e.snapshot_trials_dropped}};
+  std::array<TrialList, 2> lists = {
+      TrialList{kTraceTrialsKey, "traced", e.trace_trials, e.trace_trials_dropped, "", false},
+      TrialList{kSnapshotTrialsKey, "drawn", e.snapshot_trials, e.snapshot_trials_dropped, "", false}};
   const auto list_named = [&](const std::string& key) -> TrialList* {
     for (TrialList& l : lists) {
       if (key == l.key) return &l;

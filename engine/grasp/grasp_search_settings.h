@@ -1,7 +1,7 @@
 #pragma once
 // How widely a grasp prediction searches and how it scores (palm_grasp.h for an articulated
-// hand, pinch_grasp.h for the parallel jaw; the keys grasp.*). The jaw uses margin_m,
-// directions (over a half turn: the jaw is symmetric), lifts_m (heights of its closing axis)
+// hand, pinch_grasp.h for the parallel jaw; the keys grasp.*). The jaw uses margin_m, half of
+// `directions` over a half turn (the jaw is symmetric), lifts_m (heights of its closing axis)
 // and com_weight; tilts_rad and tilt_weight are the palm's.
 
 #include <string>

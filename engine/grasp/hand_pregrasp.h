@@ -25,9 +25,6 @@
 
 namespace griplab::engine {
 
-
-
-
 struct HandPregrasp {
   std::optional<Eigen::Isometry3d> T_W_B;  ///< the chosen palm pose; empty: no grasp
   std::string no_grasp_reason;
