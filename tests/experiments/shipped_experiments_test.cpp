@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -46,26 +47,32 @@ Experiment load(const std::string& name) {
   return Experiment(load_experiment(kExperimentsDir / (name + ".toml"), {}));
 }
 
-TEST(ShippedExperiments, EveryFileLoadsWithItsTracedTrialsInRange) {
-  const std::vector<fs::path> files = shipped_files();
-  ASSERT_GE(files.size(), 6u);
-  for (const fs::path& file : files) {
-    SCOPED_TRACE(file.string());
-    if (needs_absent_ycb_scans(file)) {
-      std::cout << "[shipped] " << file.filename().string() << " skipped: " << kYcbDir.string()
-                << " is absent\n";
-      continue;
-    }
-    const Experiment experiment(load_experiment(file, {}));  // throws on any bad key or value
-    EXPECT_GT(experiment.trial_count(), 0u);
-    EXPECT_FALSE(experiment.file().description.empty());
-    for (const std::uint64_t trial : experiment.file().trace_trials) {
-      EXPECT_LT(trial, experiment.trial_count());
-    }
-    const ResolvedTrial last = experiment.resolve(experiment.trial_count() - 1);
-    EXPECT_EQ(last.group + 1, experiment.file().group_count());
-  }
+TEST(ShippedExperiments, AreThere) { EXPECT_GE(shipped_files().size(), 6u); }
+
+// One test per file, so that the suites' runner spreads them over its jobs (each loads and
+// checks every mesh its objects use).
+class ShippedFile : public ::testing::TestWithParam<fs::path> {};
+
+TEST_P(ShippedFile, LoadsWithItsTracedAndDrawnTrialsInRange) {
+  const fs::path& file = GetParam();
+  if (needs_absent_ycb_scans(file)) GTEST_SKIP() << kYcbDir.string() << " is absent";
+  const Experiment experiment(load_experiment(file, {}));  // throws on any bad key or value
+  EXPECT_GT(experiment.trial_count(), 0u);
+  EXPECT_FALSE(experiment.file().description.empty());
+  for (const std::uint64_t trial : experiment.file().trace_trials) EXPECT_LT(trial, experiment.trial_count());
+  for (const std::uint64_t trial : experiment.file().snapshot_trials) EXPECT_LT(trial, experiment.trial_count());
+  const ResolvedTrial last = experiment.resolve(experiment.trial_count() - 1);
+  EXPECT_EQ(last.group + 1, experiment.file().group_count());
 }
+
+INSTANTIATE_TEST_SUITE_P(Experiments, ShippedFile, ::testing::ValuesIn(shipped_files()),
+                         [](const ::testing::TestParamInfo<fs::path>& param) {
+                           std::string name = param.param.stem().string();
+                           for (char& c : name) {
+                             if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+                           }
+                           return name;
+                         });
 
 TEST(ShippedExperiments, SlipPreventionTracesOneTrialOfEachPolicy) {
   const Experiment experiment = load("slip_prevention");
