@@ -150,6 +150,8 @@ struct HandScene::Impl {
     int others = 0;
     const Eigen::Isometry3d T_B_W = h.base_pose_W().inverse();
     for (std::size_t f = 0; f < c.fingers.size(); ++f) {
+      const std::vector<int>& used = spec.grasp_fingers;
+      if (!used.empty() && std::find(used.begin(), used.end(), static_cast<int>(f)) == used.end()) continue;
       const Eigen::Vector3d p_B =
           T_B_W * (h.link_pose_W(tip_links[f]) * c.fingers[f].T_L_T).translation();
       if (c.fingers[f].name == "thumb") {

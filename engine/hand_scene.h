@@ -55,6 +55,9 @@ struct HandSceneSpec {
   /// B's origin relative to the target's resting centre of mass (world axes) and its
   /// orientation in the world, R = Rz(yaw) Ry(pitch) Rx(roll); empty = automatic.
   std::vector<double> palm_pose;
+  /// The fingers the automatic pre-grasp centres the object between (card finger indices):
+  /// the thumb against the mean of the others named; empty = every finger.
+  std::vector<int> grasp_fingers;
   /// Overrides both: the palm frame B's world pose (a predicted pre-grasp, grasp/hand_pregrasp.h).
   std::optional<Eigen::Isometry3d> palm_T_W_B;
   /// Other objects on the table, placed around the target (scene_placement.h).

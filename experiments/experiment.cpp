@@ -1,16 +1,21 @@
 #include "experiments/experiment.h"
 
+#include "engine/robot/grasp_synergy_ik.h"
+
 #include "engine/field_check.h"
 #include "engine/input_error.h"
 #include "engine/object_check.h"
 #include "engine/prepared_mesh.h"
 #include "engine/random.h"
+#include "engine/robot/grasp_synergy_ik.h"
 #include "experiments/hand_card.h"
 #include "experiments/hand_policy_keys.h"
 #include "experiments/hold_checks.h"
 #include "experiments/number_format.h"
+#include "experiments/release_watch.h"
 #include "experiments/trial_keys.h"
 #include "policies/policy_registry.h"
+#include "policies/tactile_synergy.h"
 
 #include <algorithm>
 #include <chrono>
@@ -195,8 +200,11 @@ Experiment::Experiment(ExperimentFile file) : file_(std::move(file)) {
     const ResolvedTrial r = resolve(g * file_.trials_per_group);
     prepare_mesh_of(r);
     prepare_hand_of(r);
+    prepare_synergy_of(r);
     with_hand = with_hand || !r.hand_card_file.empty();
     with_others = with_others || !r.other_objects.empty();
+    with_place_ = with_place_ || r.inputs.protocol.places();
+    with_handover_ = with_handover_ || r.inputs.protocol.receiver.active();
   }
   for (const RandomDraw& d : file_.random) with_hand = with_hand || d.key == "hand.card";
   if (with_hand) {
@@ -204,6 +212,10 @@ Experiment::Experiment(ExperimentFile file) : file_(std::move(file)) {
     measure_keys_.push_back(kGraspRotationKey);
   }
   if (with_others) measure_keys_.push_back(kOthersMovedKey);
+  if (with_place_) measure_keys_.insert(measure_keys_.end(), kPlaceMeasureKeys.begin(), kPlaceMeasureKeys.end());
+  if (with_handover_) {
+    measure_keys_.insert(measure_keys_.end(), kHandoverMeasureKeys.begin(), kHandoverMeasureKeys.end());
+  }
   check_draw_supports();
 }
 
@@ -280,10 +292,17 @@ void Experiment::resolve_hand_scene(const FlatConfig& cfg, const TrialSettings& 
     throw InputError((push != cfg.end() ? push->second.origin + ": " : std::string()) +
                      "protocol.push_N: the push is implemented for articulated hands (hand.card = leap_hand)");
   }
+  if ((t.protocol.places() || t.protocol.receiver.active()) && pinch) {
+    const char* key = t.protocol.places() ? "protocol.place_s" : "protocol.receiver_weights";
+    const auto it = cfg.find(key);
+    throw InputError((it != cfg.end() ? it->second.origin + ": " : std::string()) + key +
+                     ": placing and handing over are implemented for articulated hands (hand.card = leap_hand)");
+  }
   r.placement_margin_m = t.placement_margin_m;
   r.keep_out_radius_m = t.keep_out_radius_m;
   r.palm_pose = t.palm_pose;
   r.grasp_centre = t.grasp_centre;
+  r.grasp_synergy = t.grasp_synergy;
   r.inputs.grasp_source = t.grasp_source;
   r.inputs.prediction = t.prediction;
 }
@@ -316,6 +335,43 @@ void Experiment::prepare_hand_of(const ResolvedTrial& r) {
        << std::setprecision(3) << model->robot.total_mass_kg() << " kg";
   mesh_lines_.push_back(line.str());
   hands_.emplace(r.hand_card_file, std::move(model));
+}
+
+namespace {
+
+bool uses_synergy(const ResolvedTrial& r) {
+  return !r.hand_card_file.empty() && r.policy_name == policies::TactileSynergy::kName;
+}
+
+}  // namespace
+
+void Experiment::prepare_synergy_of(const ResolvedTrial& r) {
+  if (!uses_synergy(r)) return;
+  const auto key = std::pair{r.hand_card_file, r.grasp_synergy};
+  if (synergies_.count(key)) return;
+  const engine::HandModel& model = *hands_.at(r.hand_card_file);
+  const engine::SynergySpec* spec = model.card.synergy(r.grasp_synergy);
+  if (!spec) {
+    std::string names;
+    for (const engine::SynergySpec& s : model.card.synergies) names += (names.empty() ? "" : ", ") + s.name;
+    throw InputError(file_.path.string() + ": grasp.synergy = \"" + r.grasp_synergy + "\": " +
+                     r.hand_card_file.string() + " has no such [[hand.synergies]]" +
+                     (names.empty() ? std::string(" (it has none)") : "; it has " + names));
+  }
+  try {
+    const engine::SynergyPostures table = engine::solve_grasp_synergy(model.card, model.robot, *spec);
+    std::vector<policies::SynergySample> samples;
+    for (std::size_t i = 0; i < table.sizes_m.size(); ++i) samples.push_back({table.sizes_m[i], table.postures[i]});
+    synergies_.emplace(key, std::make_shared<const policies::GraspSynergy>(spec->name, std::move(samples), table.fingers));
+  } catch (const std::invalid_argument& e) {
+    throw InputError(file_.path.string() + ": grasp.synergy = \"" + r.grasp_synergy + "\": " + e.what());
+  }
+}
+
+std::shared_ptr<const policies::GraspSynergy> Experiment::synergy_of(const ResolvedTrial& r) const {
+  if (!uses_synergy(r)) return nullptr;
+  const auto it = synergies_.find(std::pair{r.hand_card_file, r.grasp_synergy});
+  return it == synergies_.end() ? nullptr : it->second;
 }
 
 void Experiment::apply_hand_card(FlatConfig& cfg, ResolvedTrial& r) const {
@@ -444,7 +500,7 @@ ResolvedTrial Experiment::resolve_at(std::uint64_t trial, const DrawEnd& end) co
       (void)policies::make_policy(t.policy, r.policy_params);
       (void)policies::make_force_controller(t.force_controller, r.controller_params);
     } else if (t.policy != kPrecomputedSqueeze) {
-      (void)policies::make_hand_policy(t.policy, r.policy_params, 1, 1);
+      policies::check_hand_policy_params(t.policy, r.policy_params);
     }
   } catch (const std::invalid_argument& e) {
     throw InputError(file_.path.string() + ": " + e.what());
@@ -456,6 +512,7 @@ ResolvedTrial Experiment::resolve_at(std::uint64_t trial, const DrawEnd& end) co
   r.object_name = t.scene.object.name;
   r.policy_name = t.policy;
   r.controller_name = t.force_controller;
+  r.synergy = synergy_of(r);
   for (const std::string& key : parameter_keys_) {
     if (key.ends_with(kDrawnSuffix)) {
       const std::string base = key.substr(0, key.size() - std::strlen(kDrawnSuffix));
@@ -488,6 +545,7 @@ HandTrialInputs hand_trial_inputs(const ResolvedTrial& r) {
   h.seed = r.inputs.seed;
   h.policy = r.policy_name;
   h.policy_params = r.policy_params;
+  h.synergy = r.synergy;
   return h;
 }
 
@@ -511,7 +569,10 @@ TrialRow Experiment::run_traced(std::uint64_t trial, const TraceSink& trace,
   row.parameters = r.parameters;
   try {
     if (r.hand_model) {
-      row.metrics = run_hand_trial(hand_trial_inputs(r), hand_trace);
+      HandTrialInputs in = hand_trial_inputs(r);
+      in.place_measures = with_place_;
+      in.handover_measures = with_handover_;
+      row.metrics = run_hand_trial(in, hand_trace);
     } else {
       auto policy = policies::make_policy(r.policy_name, r.policy_params);
       auto controller = policies::make_force_controller(r.controller_name, r.controller_params);

@@ -16,11 +16,13 @@
 #include "experiments/trial_fields.h"
 #include "experiments/trial_keys.h"
 #include "experiments/trial_source.h"
+#include "policies/grasp_synergy.h"
 #include "policies/param_fields.h"
 
 #include <map>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace griplab::experiments {
@@ -48,6 +50,10 @@ struct ResolvedTrial {
   double keep_out_radius_m = 0.12;
   std::vector<double> palm_pose;
   engine::GraspCentre grasp_centre = engine::GraspCentre::centre_of_mass;
+  /// Articulated hands: grasp.synergy, and its postures when the policy commands a grasp size
+  /// (prepared once per run, like hand_model).
+  std::string grasp_synergy;
+  std::shared_ptr<const policies::GraspSynergy> synergy;
   std::uint64_t group = 0;
 };
 
@@ -64,7 +70,8 @@ class Experiment final : public TrialSource {
   [[nodiscard]] std::uint64_t master_seed() const override { return file_.seed; }
   [[nodiscard]] std::vector<std::string> parameter_keys() const override { return parameter_keys_; }
   [[nodiscard]] std::vector<std::string> swept_keys() const override { return swept_keys_; }
-  /// The hold checks (hold_checks.h) when any trial runs an articulated hand; none otherwise.
+  /// The hold checks (hold_checks.h) when any trial runs an articulated hand, then the
+  /// place and handover measures (release_watch.h) when any trial places or hands over.
   [[nodiscard]] std::vector<std::string> measure_keys() const override { return measure_keys_; }
   [[nodiscard]] TrialRow run(std::uint64_t trial) const override;
 
@@ -104,6 +111,11 @@ class Experiment final : public TrialSource {
   /// Loads the trial's articulated hand card and robot, once per distinct card. Throws
   /// InputError.
   void prepare_hand_of(const ResolvedTrial& r);
+  /// Solves the trial's grasp synergy once per hand card and type, when its policy uses one
+  /// (engine/robot/grasp_synergy_ik.h). Throws InputError for a type the card lacks.
+  void prepare_synergy_of(const ResolvedTrial& r);
+  /// The prepared synergy of `r`'s hand and type, or null.
+  [[nodiscard]] std::shared_ptr<const policies::GraspSynergy> synergy_of(const ResolvedTrial& r) const;
 
   ExperimentFile file_;
   std::vector<std::string> mesh_lines_;
@@ -112,9 +124,13 @@ class Experiment final : public TrialSource {
   std::map<std::string, std::shared_ptr<const engine::PreparedMesh>> prepared_;
   /// Each distinct articulated hand card, loaded once, by card file; like prepared_.
   std::map<std::filesystem::path, std::shared_ptr<const engine::HandModel>> hands_;
+  /// Each grasp synergy a run uses, by hand card file and type; like prepared_.
+  std::map<std::pair<std::filesystem::path, std::string>, std::shared_ptr<const policies::GraspSynergy>> synergies_;
   std::vector<std::string> parameter_keys_;
   std::vector<std::string> measure_keys_;
   std::vector<std::string> swept_keys_;
+  bool with_place_ = false;     ///< some group places (protocol.place_s > 0)
+  bool with_handover_ = false;  ///< some group hands over (protocol.receiver_weights > 0)
 };
 
 }  // namespace griplab::experiments

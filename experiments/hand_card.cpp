@@ -100,6 +100,14 @@ engine::FingerSpec read_finger(const CardReader& r) {
   return f;
 }
 
+engine::SynergySpec read_synergy(const CardReader& r) {
+  engine::SynergySpec s;
+  s.name = r.text("name");
+  s.follow_index = r.texts("follow_index");
+  s.min_size_m = r.number("min_size_m");
+  return s;
+}
+
 std::vector<std::pair<std::string, std::string>> read_pairs(const CardReader& r, const toml::table& hand,
                                                             const std::string& key) {
   std::vector<std::pair<std::string, std::string>> pairs;
@@ -138,6 +146,15 @@ engine::HandCardSpec read_card(const std::filesystem::path& file, const toml::ta
     const toml::table* t = item.as_table();
     if (!t) r.fail(r.where("fingers"), "fingers", "expected [[hand.fingers]] tables");
     c.fingers.push_back(read_finger(CardReader(file, *t, "hand.fingers.")));
+  }
+  if (const toml::node* synergies = hand.get("synergies")) {
+    const toml::array* list = synergies->as_array();
+    if (!list) r.fail(r.where("synergies"), "synergies", "expected [[hand.synergies]] tables");
+    for (const toml::node& item : *list) {
+      const toml::table* t = item.as_table();
+      if (!t) r.fail(r.where("synergies"), "synergies", "expected [[hand.synergies]] tables");
+      c.synergies.push_back(read_synergy(CardReader(file, *t, "hand.synergies.")));
+    }
   }
   return c;
 }

@@ -4,6 +4,7 @@
 #include "engine/tactile_pad.h"
 #include "experiments/force_window.h"
 #include "experiments/hold_checks.h"
+#include "experiments/release_watch.h"
 #include "experiments/slip_tracker.h"
 #include "experiments/step_loop.h"
 #include "policies/policy_registry.h"
@@ -14,6 +15,7 @@
 #include <limits>
 #include <memory>
 #include <numbers>
+#include <optional>
 
 namespace griplab::experiments {
 namespace {
@@ -37,9 +39,13 @@ class HandLift final {
     build_finger_directions();
     contacts_.reserve(64);
     if (in.policy != kPrecomputedSqueeze) {
-      policy_ = policies::make_hand_policy(in.policy, in.policy_params, scene_.hand().num_joints(), fingers_);
+      policy_ = policies::make_hand_policy(in.policy, in.policy_params, {scene_.hand().num_joints(), fingers_, in.synergy});
       policy_every_ = steps_per_sample(1.0 / policy_->period_s(), dt_);
       observation_.J_W.resize(static_cast<std::size_t>(fingers_));
+      policy_closes_ = policy_->closes_hand();
+    }
+    if (in.protocol.receiver.active()) {
+      pull_.emplace(in.protocol.receiver, in.scene.object.mass_kg * -in.scene.world.gravity_z_m_s2);
     }
   }
 
@@ -55,9 +61,14 @@ class HandLift final {
   void enter(Phase next) {
     if (phase_ == Phase::settle && next != Phase::settle) record_others();
     if (phase_ == Phase::lift && next != Phase::lift) lift_end_s_ = scene_.time_s();
-    if (policy_ && next == Phase::lift) {
+    if (policy_ && next == (policy_closes_ ? Phase::close : Phase::lift)) {
       q_command_ = closed_posture();
       policy_->start(scene_.hand().joints().q, q_command_);
+    }
+    if (next == Phase::place) {
+      judge_handoff();
+      T_W_H_place_ = T_W_H_last_;
+      watch_.place_started(scene_.time_s());
     }
     phase_ = next;
     phase_start_s_ = scene_.time_s();
@@ -85,7 +96,20 @@ class HandLift final {
   void run_policy();
   /// The pre-computed squeeze's joint targets: q_pre + sum_f s_f delta_f.
   [[nodiscard]] Eigen::VectorXd closed_posture() const;
-  [[nodiscard]] bool policy_commands() const { return policy_ && is_lifted(phase_); }
+  [[nodiscard]] bool policy_commands() const {
+    if (!policy_ || phase_ == Phase::settle || phase_ == Phase::done) return false;
+    return policy_closes_ || is_lifted(phase_) || phase_ == Phase::place || phase_ == Phase::release;
+  }
+  /// The arm's target: the lift protocol's, or in the place and release phases the pose the
+  /// hold left, lowered by the place phase until the policy released.
+  [[nodiscard]] Eigen::Isometry3d arm_target_W(double in_phase_s);
+  /// The receiver's pull after the lift, plus the push [N].
+  [[nodiscard]] Eigen::Vector3d external_force_W();
+  /// Slipped or held, from the grasp as it is now (the trial's outcome when the object is
+  /// handed on, else at the end).
+  void judge_handoff();
+  [[nodiscard]] int touching_now() const;
+  [[nodiscard]] std::vector<double> protocol_measures() const;
   void finish();
   /// Finger f's normal target from the hand policy (along its sensor's z), NaN without one.
   [[nodiscard]] double target_normal_N(int f) const;
@@ -128,6 +152,16 @@ class HandLift final {
   Eigen::VectorXd q_command_;
   std::array<Eigen::Vector3d, 3> hand_p_W_{};  ///< the last three arm targets, newest first
   long targets_set_ = 0;
+  bool policy_closes_ = false;  ///< the policy commands the close (HandPolicy::closes_hand)
+
+  // Place and handover.
+  Eigen::Isometry3d T_W_H_last_ = Eigen::Isometry3d::Identity();   ///< the last arm target
+  Eigen::Isometry3d T_W_H_place_ = Eigen::Isometry3d::Identity();  ///< at the place phase's start
+  double place_depth_m_ = 0.0;  ///< how far the place phase has lowered the hand
+  std::optional<ReceiverPull> pull_;
+  ReleaseWatch watch_;
+  bool judged_ = false;
+  bool handoff_slipped_ = false;
 };
 
 void HandLift::build_finger_directions() {
@@ -164,10 +198,28 @@ bool HandLift::before_step(long k) {
       s_touch_[i] = s_[i];
     }
   }
-  if (policy_commands() && k % policy_every_ == 0) run_policy();
+  if (policy_commands() && k % policy_every_ == 0) {
+    run_policy();
+    watch_.stage(scene_.time_s(), policy_->stage() == policies::HandPolicyStage::releasing);
+  }
   command(scene_.time_s() - phase_start_s_);
-  if (lift_end_s_ >= 0.0) scene_.apply_object_force(pr_.push.force_W(scene_.time_s() - lift_end_s_));
+  if (lift_end_s_ >= 0.0) scene_.apply_object_force(external_force_W());
   return true;
+}
+
+Eigen::Vector3d HandLift::external_force_W() {
+  const double since_lift_end_s = scene_.time_s() - lift_end_s_;
+  Eigen::Vector3d f_W = pr_.push.force_W(since_lift_end_s);
+  if (pull_) {
+    const bool was_pulling = pull_->started();
+    const engine::BodyState o = scene_.object_state();
+    f_W += pull_->force_W(since_lift_end_s, o.T_W_B.translation(), o.v_W);
+    if (pull_->started() && !was_pulling) {
+      judge_handoff();
+      watch_.pull_started(scene_.time_s());
+    }
+  }
+  return f_W;
 }
 
 void HandLift::run_policy() {
@@ -178,6 +230,7 @@ void HandLift::run_policy() {
     const Eigen::Vector3d p_L = scene_.hand().link_pose_W(link).inverse() * scene_.tactile_pose_W(f).translation();
     observation_.J_W[static_cast<std::size_t>(f)] = scene_.hand().jacobian_W(link, p_L).topRows<3>();
   }
+  observation_.carrying = is_lifted(phase_) || phase_ == Phase::place || phase_ == Phase::release;
   observation_.hand_acceleration_W =
       targets_set_ >= 3 ? Eigen::Vector3d((hand_p_W_[0] - 2.0 * hand_p_W_[1] + hand_p_W_[2]) / (dt_ * dt_))
                         : Eigen::Vector3d::Zero();
@@ -186,6 +239,19 @@ void HandLift::run_policy() {
 
 void HandLift::advance_phase() {
   const double in_phase_s = scene_.time_s() - phase_start_s_;
+  if (phase_ == Phase::place && watch_.released()) {
+    enter(Phase::release);
+    return;
+  }
+  if (phase_ == Phase::close && policy_closes_) {
+    if (policy_->stage() != policies::HandPolicyStage::closing) {
+      enter(Phase::squeeze);
+    } else if (in_phase_s >= pr_.close_timeout_s) {
+      m_.invalid_reason = "the hand policy did not make its grasp within protocol.close_timeout_s";
+      enter(Phase::done);
+    }
+    return;
+  }
   if (phase_ != Phase::close) {
     if (const Phase next = next_timed_phase(phase_, in_phase_s, pr_); next != phase_) enter(next);
     return;
@@ -210,10 +276,19 @@ void HandLift::command(double in_phase_s) {
     }
   }
   scene_.hand().set_joint_targets(policy_commands() ? q_command_ : closed_posture());
-  const Eigen::Isometry3d T_W_H = hand_target_W(phase_, in_phase_s, pr_, arm_, T_W_B0_);
+  const Eigen::Isometry3d T_W_H = arm_target_W(in_phase_s);
+  T_W_H_last_ = T_W_H;
   scene_.set_hand_target(T_W_H);
   hand_p_W_ = {T_W_H.translation(), hand_p_W_[0], hand_p_W_[1]};
   ++targets_set_;
+}
+
+Eigen::Isometry3d HandLift::arm_target_W(double in_phase_s) {
+  if (phase_ != Phase::place && phase_ != Phase::release) return hand_target_W(phase_, in_phase_s, pr_, arm_, T_W_B0_);
+  if (phase_ == Phase::place && !watch_.released()) place_depth_m_ = place_depth_m(in_phase_s, pr_.place_speed_m_s);
+  Eigen::Isometry3d T_W_H = T_W_H_place_;
+  T_W_H.translation().z() -= place_depth_m_;
+  return T_W_H;
 }
 
 Eigen::VectorXd HandLift::closed_posture() const {
@@ -237,8 +312,11 @@ bool HandLift::after_step(long k) {
     return false;
   }
   const Eigen::Isometry3d T_H_O = scene_.hand_pose_W().inverse() * scene_.object_state().T_W_B;
-  slip_.update(is_lifted(phase_), phase_ == Phase::hold, T_H_O.translation(), Eigen::Quaterniond(T_H_O.linear()));
-  if (phase_ == Phase::hold && scene_.time_s() - phase_start_s_ >= pr_.hold_s - kHoldCheckWindow_s) {
+  const bool handed_on = pull_ && pull_->started();
+  slip_.update(is_lifted(phase_) && !handed_on, phase_ == Phase::hold && !handed_on, T_H_O.translation(),
+               Eigen::Quaterniond(T_H_O.linear()));
+  if (phase_ == Phase::place) watch_.support(scene_.time_s(), scene_.table_normal_force_N(), pr_.contact_threshold_N);
+  if (phase_ == Phase::hold && !handed_on && scene_.time_s() - phase_start_s_ >= pr_.hold_s - kHoldCheckWindow_s) {
     const engine::ObjectSpec& o = in_.scene.object;
     hold_checks_.add(scene_, o.mass_kg, o.mu, in_.scene.world.gravity_z_m_s2);
   }
@@ -272,23 +350,49 @@ void HandLift::emit_trace() {
   trace_(s);
 }
 
+int HandLift::touching_now() const {
+  int touching = 0;
+  for (const engine::PadTotals& t : ideal_) touching += t.normal_N > pr_.contact_threshold_N ? 1 : 0;
+  return touching;
+}
+
+void HandLift::judge_handoff() {
+  if (judged_) return;
+  judged_ = true;
+  const bool lost = touching_now() < 2 || slip_.since_lift_m() > kHandLiftSlipLimit_m;
+  handoff_slipped_ = lost || slip_.since_hold_m() > in_.scene.object.slip_tolerance_m;
+}
+
+std::vector<double> HandLift::protocol_measures() const {
+  std::vector<double> m;
+  if (in_.place_measures) {
+    const std::vector<double> place = pr_.places() ? watch_.place_measures(touching_now() == 0)
+                                                   : std::vector<double>(kPlaceMeasureKeys.size(), ReleaseWatch::kNaN);
+    m.insert(m.end(), place.begin(), place.end());
+  }
+  if (in_.handover_measures) {
+    const ObjectReceiver& rx = pr_.receiver;
+    const std::vector<double> handover =
+        rx.active() ? watch_.handover_measures(rx.angle_from_gravity_rad() * 180.0 / std::numbers::pi, rx.weights)
+                    : std::vector<double>(kHandoverMeasureKeys.size(), ReleaseWatch::kNaN);
+    m.insert(m.end(), handover.begin(), handover.end());
+  }
+  return m;
+}
+
 void HandLift::finish() {
   m_.sim_s = scene_.time_s();
-  int touching_now = 0;
   double sum_N = 0.0;
-  for (const engine::PadTotals& t : ideal_) {
-    sum_N += t.normal_N;
-    if (t.normal_N > pr_.contact_threshold_N) ++touching_now;
-  }
+  for (const engine::PadTotals& t : ideal_) sum_N += t.normal_N;
   m_.final_grip_N = sum_N / fingers_;
   m_.slip_mm = 1e3 * slip_.since_lift_m();
   m_.lift_mm = 1e3 * (scene_.object_state().T_W_B.translation().z() - z0_object_);
-  const bool lost = touching_now < 2 || slip_.since_lift_m() > kHandLiftSlipLimit_m;
-  m_.slipped = m_.invalid_reason.empty() &&
-               (lost || slip_.since_hold_m() > in_.scene.object.slip_tolerance_m);
+  judge_handoff();
+  m_.slipped = m_.invalid_reason.empty() && handoff_slipped_;
   m_.measures = hold_checks_.measures();
   m_.measures.push_back(slip_.rotation_since_lift_rad() * 180.0 / std::numbers::pi);
   if (scene_.other_object_count() > 0) m_.measures.push_back(others_moved_mm());
+  for (const double x : protocol_measures()) m_.measures.push_back(x);
   m_.damaged = in_.scene.object.damage == engine::DamageKind::normal_force &&
                m_.peak_contact_N > in_.scene.object.damage_threshold_N;
 }
@@ -299,6 +403,13 @@ engine::TrialMetrics run_hand_trial(const HandTrialInputs& in, const HandTraceSi
                                     TrialTiming* timing) {
   require_valid(in.protocol, in.sensors, in.scene.world.time_step_s);
   if (in.grasp_source != engine::GraspSource::prediction && in.grasp_source != engine::GraspSource::oracle) {
+    if (in.synergy && in.scene.grasp_fingers.empty()) {
+      // A synergy grasps with its own fingers: the object goes between them.
+      HandTrialInputs centred = in;
+      centred.scene.grasp_fingers = in.synergy->sensors();
+      HandLift trial(centred, trace);
+      return trial.run(timing);
+    }
     HandLift trial(in, trace);
     return trial.run(timing);
   }

@@ -28,9 +28,19 @@
 // With a hand policy (`policy.name` = "tacdexgrasp", policies/hand_policy.h) the close is the
 // same (Algorithm 1's grasping stage); the squeeze phase then adds nothing (the fingers hold
 // where they touched, for squeeze_s), and from the start of the lift the policy commands the
-// joints every policy.period_s (Algorithm 1's transport loop): lift, transport and hold. It reads the sampled tactile sensors, the joint positions (ideal encoders), each
-// fingertip sensor's Jacobian from the hand model, and the commanded hand acceleration (the
-// second difference of the arm's targets).
+// joints every policy.period_s (Algorithm 1's transport loop): lift, transport and hold. It
+// reads the sampled tactile sensors, the joint positions (ideal encoders), each fingertip
+// sensor's Jacobian from the hand model, and the commanded hand acceleration (the second
+// difference of the arm's targets). A policy that closes the hand itself
+// (HandPolicy::closes_hand, the tactile synergy controller) commands the joints from the start
+// of the close on; the close ends when it reports `grasping`, or at close_timeout_s as
+// `invalid`; the squeeze phase is its grasp on the table.
+//
+// Place and handover (trial_protocol.h, object_receiver.h): after the hold the place phase
+// lowers the hand until the policy reports RELEASE and the release phase keeps it there; a
+// receiver pulls the object after the lift. The outcome is then judged when the object is
+// handed on (the start of the place phase or of the pull), not at the end, and slip is
+// measured up to that moment; the release_watch.h measures say how the hand let go.
 
 #include "engine/grasp/hand_pregrasp.h"
 #include "engine/hand_scene.h"
@@ -43,6 +53,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -62,6 +73,12 @@ struct HandTrialInputs {
   /// scene's; no pre-grasp ends the trial as no_grasp. The others leave the scene's as it is.
   engine::GraspSource grasp_source = engine::GraspSource::bounding_box;
   engine::GraspPredictionSettings prediction;
+  /// grasp.synergy's postures for a grasp-size policy (tactile_synergy); null without one.
+  std::shared_ptr<const policies::GraspSynergy> synergy;
+  /// The measure groups of the experiment (release_watch.h), NaN where this trial has none:
+  /// every trial of one experiment has the same measure columns.
+  bool place_measures = false;
+  bool handover_measures = false;
 };
 
 /// One row of a hand trial's time series (`griplab trace`), the state after a step.

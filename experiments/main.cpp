@@ -7,6 +7,8 @@
 #include "experiments/mpi_runner.h"
 #include "experiments/number_format.h"
 #include "experiments/paper_tables.h"
+#include "experiments/release_report.h"
+#include "experiments/release_watch.h"
 #include "experiments/report_writers.h"
 #include "experiments/result_store.h"
 #include "experiments/run_context.h"
@@ -18,6 +20,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <atomic>
 #include <climits>
 #include <cstdint>
@@ -87,12 +90,17 @@ void print_results(const std::filesystem::path& summary_md) {
   }
 }
 
-/// Appends the experiment's paper-layout table (if it asks for one) to summary.md.
+/// Appends the experiment's paper-layout table (if it asks for one) and the release report
+/// (if its trials place or hand over, release_report.h) to summary.md.
 void append_paper_table(const Experiment& e, const std::filesystem::path& out_dir) {
-  if (e.file().report_table == PaperTable::none) return;
+  const std::vector<std::string> keys = e.measure_keys();
+  const auto measured = [&](const std::string& key) { return std::find(keys.begin(), keys.end(), key) != keys.end(); };
+  const bool releases = measured(kPlaceMeasureKeys.front()) || measured(kHandoverMeasureKeys.front());
+  if (e.file().report_table == PaperTable::none && !releases) return;
   const ResultStore store = ResultStore::open(out_dir / "results.sqlite");
   const std::string table =
-      paper_table_markdown(summarize(store), e.file().report_table, e.file().report_key);
+      paper_table_markdown(summarize(store), e.file().report_table, e.file().report_key) +
+      release_report_markdown(store);
   std::ifstream in(out_dir / "summary.md");
   std::ostringstream text;
   text << in.rdbuf() << table;

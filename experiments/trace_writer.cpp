@@ -69,7 +69,9 @@ std::vector<std::string> hand_trace_columns(const engine::HandModel& hand) {
   for (const engine::JointDescription& j : hand.robot.joints) {
     if (j.moves()) c.push_back("tau" + j.name + "_Nm");
   }
-  for (const char* x : {"policy_mu", "policy_load_z_N", "object_x_m", "object_y_m", "object_z_m", "hand_z_m", "slip_mm"}) {
+  for (const char* x : {"policy_mu", "policy_load_z_N", "object_x_m", "object_y_m", "object_z_m", "hand_z_m", "slip_mm",
+                        "policy_grasp_size_m", "policy_normal_low_N", "policy_normal_high_N", "policy_normal_N",
+                        "policy_tangential_N"}) {
     c.emplace_back(x);
   }
   return c;
@@ -102,6 +104,10 @@ TrialRow write_hand_trace_csv(const Experiment& experiment, std::uint64_t trial,
     for (int i = 0; i < 3; ++i) line.field(s.object_p_W[i]);
     line.field(s.hand_p_W.z());
     line.field(s.slip_mm);
+    for (const double x : {s.estimate.grasp_size_m, s.estimate.normal_low_N, s.estimate.normal_high_N,
+                           s.estimate.normal_N, s.estimate.tangential_N}) {
+      line.field(x);
+    }
     out.stream() << line.end();
   };
   TrialRow row = experiment.run_traced(trial, {}, write);

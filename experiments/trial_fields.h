@@ -60,6 +60,7 @@ struct TrialSettings {
   engine::GraspCentre grasp_centre = engine::GraspCentre::centre_of_mass;
   engine::GraspSource grasp_source = engine::GraspSource::bounding_box;
   engine::GraspPredictionSettings prediction;  ///< grasp.source = prediction or oracle
+  std::string grasp_synergy = "pinch";  ///< articulated hands: a [[hand.synergies]] name
   std::string policy = "open_loop";
   std::string force_controller = "ideal";
 };
@@ -146,6 +147,7 @@ void visit_trial_fields(V& v, TrialSettings& t) {
   v.choice("grasp.source", t.grasp_source, {"", "", "articulated hands: where the pre-grasp comes from (bounding box, scene.palm_pose, camera prediction, full-knowledge oracle)"},
            {std::pair{"bounding_box", engine::GraspSource::bounding_box}, std::pair{"card", engine::GraspSource::card},
             std::pair{"prediction", engine::GraspSource::prediction}, std::pair{"oracle", engine::GraspSource::oracle}});
+  v("grasp.synergy", t.grasp_synergy, {"", "a [[hand.synergies]] name of the hand card", "articulated hands: the grasp type (size -> posture map) of a grasp-size policy (tactile_synergy)"});
   engine::GraspSearchSettings& g = t.prediction.search;
   v("grasp.margin_m", g.margin_m, {"m", "[0, 0.05]", "least clearance of the pre-grasp hand from table and object (FCL)"});
   v("grasp.directions", g.directions, {"1", "[2, 360]", "grasp-axis directions over a full turn"});
@@ -181,6 +183,17 @@ void visit_trial_fields(V& v, TrialSettings& t) {
   v("protocol.push_duration_s", p.push.duration_s, {"s", "> 0", "duration of the push (it must end within transport + hold)"});
   v("protocol.push_azimuth_rad", p.push.azimuth_rad, {"rad", "within +-4 pi", "push direction about world z, from +x"});
   v("protocol.push_elevation_rad", p.push.elevation_rad, {"rad", "within +-pi/2", "push direction up from the horizontal"});
+  v("protocol.place_s", p.place_s, {"s", "[0, 600]", "articulated hands: after the hold, lower the hand until the policy releases, at most this long; 0 = no place phase"});
+  v("protocol.place_speed_m_s", p.place_speed_m_s, {"m/s", "(0, 1]", "lowering speed of the place phase"});
+  v("protocol.release_s", p.release_s, {"s", "[0, 600]", "the hand letting go after the place phase, the arm still"});
+  ObjectReceiver& rx = p.receiver;
+  v("protocol.receiver_weights", rx.weights, {"1", "[0, 100]", "articulated hands: a receiver's pull after the lift, in object weights; 0 = none"});
+  v("protocol.receiver_up", rx.up, {"1", "[-1, 1]", "world z component of the pull's direction (uniform draws: uniform on the sphere)"});
+  v("protocol.receiver_azimuth_rad", rx.azimuth_rad, {"rad", "within +-4 pi", "pull direction about world z, from +x"});
+  v("protocol.receiver_start_s", rx.start_s, {"s", ">= 0", "start of the pull, from the end of the lift"});
+  v("protocol.receiver_ramp_s", rx.ramp_s, {"s", "> 0", "rise time of the pull"});
+  v("protocol.receiver_stiffness_N_per_m", rx.stiffness_N_per_m, {"N/m", "[1, 1e5]", "the receiver's spring"});
+  v("protocol.receiver_damping_N_s_per_m", rx.damping_N_s_per_m, {"N s/m", "[0, 1000]", "the receiver's damper"});
   v("protocol.pour_mass_kg", p.pour_mass_kg, {"kg", ">= 0", "mass poured into the object during the hold; 0 = none"});
   v("protocol.pour_start_s", p.pour_start_s, {"s", ">= 0", "start of the pour, from the start of the hold"});
   v("protocol.pour_s", p.pour_s, {"s", "> 0", "duration of the pour"});

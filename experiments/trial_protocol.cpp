@@ -30,14 +30,19 @@ std::vector<std::string> TrialProtocol::validate(double time_step_s) const {
             "must be in [1, 1000]");
   c.require(trace_rate_Hz > 0.0 && trace_rate_Hz <= 1e6, "trace_rate_Hz", trace_rate_Hz,
             "must be in (0, 1e6]");
+  c.require(place_s >= 0.0 && place_s <= 600.0, "place_s", place_s, "must be in [0, 600]");
+  c.require(place_speed_m_s > 0.0 && place_speed_m_s <= 1.0, "place_speed_m_s", place_speed_m_s, "must be in (0, 1]");
+  c.require(release_s >= 0.0 && release_s <= 600.0, "release_s", release_s, "must be in [0, 600]");
   c.require(max_sim_s > 0.0 && max_sim_s <= 1e6, "max_sim_s", max_sim_s, "must be in (0, 1e6]");
   c.require(max_steps >= 1.0 && max_steps <= 1e12, "max_steps", max_steps, "must be in [1, 1e12]");
   std::vector<std::string> problems = std::move(c).problems();
   for (std::string& p : validate_arm_waypoints(arm_waypoints)) problems.push_back(std::move(p));
   for (std::string& p : push.validate(transport_s() + hold_s)) problems.push_back(std::move(p));
+  for (std::string& p : receiver.validate(transport_s() + hold_s)) problems.push_back(std::move(p));
   const double longest = longest_trial_s();
   if (std::isfinite(longest) && longest > max_sim_s) {
-    problems.push_back("protocol: settle_s + close_timeout_s + squeeze_s + lift_s + transport + hold_s = " +
+    problems.push_back("protocol: settle_s + close_timeout_s + squeeze_s + lift_s + transport + hold_s"
+                       " (+ place_s + release_s) = " +
                        format_number(longest) + " s: more than protocol.max_sim_s = " +
                        format_number(max_sim_s) + " s (raise it to run longer trials)");
   } else if (std::isfinite(longest) && time_step_s > 0.0 && longest / time_step_s > max_steps) {
@@ -58,6 +63,8 @@ const char* phase_name(LiftPhase phase) {
     case LiftPhase::lift: return "lift";
     case LiftPhase::transport: return "transport";
     case LiftPhase::hold: return "hold";
+    case LiftPhase::place: return "place";
+    case LiftPhase::release: return "release";
     case LiftPhase::done: return "done";
   }
   return "";
@@ -71,11 +78,22 @@ LiftPhase next_timed_phase(LiftPhase phase, double in_phase_s, const TrialProtoc
       if (in_phase_s < p.lift_s) return phase;
       return p.transport_s() > 0.0 ? LiftPhase::transport : LiftPhase::hold;
     case LiftPhase::transport: return in_phase_s >= p.transport_s() ? LiftPhase::hold : phase;
-    case LiftPhase::hold: return in_phase_s >= p.hold_s ? LiftPhase::done : phase;
+    case LiftPhase::hold:
+      if (in_phase_s < p.hold_s) return phase;
+      return p.places() ? LiftPhase::place : LiftPhase::done;
+    case LiftPhase::place: return in_phase_s >= p.place_s ? LiftPhase::release : phase;
+    case LiftPhase::release: return in_phase_s >= p.release_s ? LiftPhase::done : phase;
     case LiftPhase::close:
     case LiftPhase::done: return phase;
   }
   return phase;
+}
+
+double place_depth_m(double t_s, double speed_m_s) {
+  const double T = kPlaceRamp_s;
+  if (t_s <= 0.0) return 0.0;
+  if (t_s < T) return 0.5 * speed_m_s * (t_s - T / std::numbers::pi * std::sin(std::numbers::pi * t_s / T));
+  return speed_m_s * (t_s - 0.5 * T);
 }
 
 double lift_offset_m(LiftPhase phase, double in_phase_s, const TrialProtocol& p) {

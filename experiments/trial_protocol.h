@@ -10,6 +10,10 @@
 //   transport the arm follows `arm_waypoints` from the lifted pose (arm_trajectory.h);
 //            only when there are waypoints                       (the last waypoint's t_s)
 //   hold     the wrist stays still                                              (hold_s)
+//   place    articulated hands, when place_s > 0: the arm lowers the hand at place_speed_m_s
+//            (reached on a cosine ramp over kPlaceRamp_s) until the hand policy reports
+//            RELEASE, then stops where it is; at most place_s
+//   release  the arm stays where the place phase left it while the hand lets go  (release_s)
 //
 // The grip policy runs from `close` on. Slip is judged after the lift (during the hold):
 // sliding while the load builds up during the lift is part of the lift. Peak lift acceleration is
@@ -18,6 +22,7 @@
 
 #include "experiments/arm_trajectory.h"
 #include "experiments/object_push.h"
+#include "experiments/object_receiver.h"
 
 #include <Eigen/Geometry>
 
@@ -56,6 +61,12 @@ struct TrialProtocol {
   std::vector<double> arm_waypoints;
   /// Articulated hands: a push on the object after the lift (object_push.h); none by default.
   ObjectPush push;
+  /// Articulated hands: a receiver pulling the object after the lift (object_receiver.h).
+  ObjectReceiver receiver;
+  /// Articulated hands: the place phase after the hold (header); 0 = none.
+  double place_s = 0.0;
+  double place_speed_m_s = 0.05;
+  double release_s = 1.0;
   double trace_rate_Hz = 200.0;       ///< sample rate of `griplab trace` time series
   /// Bound on one trial's simulated time, settle + close_timeout + squeeze + lift + hold [s]:
   /// a longer protocol is refused, so that no file can make a trial run for days.
@@ -69,14 +80,16 @@ struct TrialProtocol {
   }
   /// The longest a trial can run, in simulated time [s].
   [[nodiscard]] double longest_trial_s() const {
-    return settle_s + close_timeout_s + squeeze_s + lift_s + transport_s() + hold_s;
+    const double place = place_s > 0.0 ? place_s + release_s : 0.0;
+    return settle_s + close_timeout_s + squeeze_s + lift_s + transport_s() + hold_s + place;
   }
+  [[nodiscard]] bool places() const { return place_s > 0.0; }
   /// Every bad field; `time_step_s` is the world's step, for the step bound.
   [[nodiscard]] std::vector<std::string> validate(double time_step_s) const;
 };
 
 /// The phases of a lift trial, in order (the header comment).
-enum class LiftPhase { settle, close, squeeze, lift, transport, hold, done };
+enum class LiftPhase { settle, close, squeeze, lift, transport, hold, place, release, done };
 
 /// After the lift: the hand is carried (transport) or held.
 [[nodiscard]] inline bool is_lifted(LiftPhase phase) {
@@ -101,6 +114,14 @@ enum class LiftPhase { settle, close, squeeze, lift, transport, hold, done };
 [[nodiscard]] Eigen::Isometry3d hand_target_W(LiftPhase phase, double in_phase_s,
                                               const TrialProtocol& protocol, const ArmTrajectory& arm,
                                               const Eigen::Isometry3d& T_W_H_start);
+
+/// Rise time of the place phase's lowering speed [s].
+inline constexpr double kPlaceRamp_s = 0.2;
+
+/// How far the place phase has lowered the hand `in_phase_s` into it [m]: the speed rises as
+/// v cosine_blend(t / kPlaceRamp_s), so the depth is v/2 (t - T/pi sin(pi t/T)) over the ramp
+/// T and v (t - T/2) after it (peak acceleration pi v / (2 T): 0.39 m/s^2 at 0.05 m/s).
+[[nodiscard]] double place_depth_m(double in_phase_s, double speed_m_s);
 
 /// Smooth 0 -> 1 over [0, 1] with zero velocity at both ends (the lift and squeeze profiles).
 [[nodiscard]] inline double cosine_blend(double s) {

@@ -3,11 +3,13 @@
 #include <array>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 
 #include "policies/load_grip_filter.h"
 #include "policies/open_loop_grip.h"
 #include "policies/proportional_grip.h"
 #include "policies/tacdexgrasp.h"
+#include "policies/tactile_synergy.h"
 
 namespace griplab::policies {
 namespace {
@@ -56,21 +58,31 @@ struct HandEntry {
   std::string_view name;
   std::string_view description;
   std::vector<ParamInfo> (*describe)();
-  std::unique_ptr<HandPolicy> (*make)(const ParamValues&, int joints, int sensors);
+  std::unique_ptr<HandPolicy> (*make)(const ParamValues&, const HandPolicyContext&);
+  void (*check)(const ParamValues&);
 };
 
 template <class Leaf>
 constexpr HandEntry hand_entry() {
   using Params = typename Leaf::Params;
   return {Leaf::kName, Leaf::kDescription, &describe_params<Params>,
-          [](const ParamValues& values, int joints, int sensors) -> std::unique_ptr<HandPolicy> {
-            return std::make_unique<Leaf>(
-                params_from_values<Params>(values, MissingKeys::use_defaults, Leaf::kName), joints, sensors);
+          [](const ParamValues& values, const HandPolicyContext& context) -> std::unique_ptr<HandPolicy> {
+            const auto params = params_from_values<Params>(values, MissingKeys::use_defaults, Leaf::kName);
+            if constexpr (std::is_constructible_v<Leaf, const Params&, const HandPolicyContext&>) {
+              return std::make_unique<Leaf>(params, context);
+            } else {
+              return std::make_unique<Leaf>(params, context.joints, context.sensors);
+            }
+          },
+          [](const ParamValues& values) {
+            const auto params = params_from_values<Params>(values, MissingKeys::use_defaults, Leaf::kName);
+            detail::throw_if_invalid(Leaf::kName, params.validate());
           }};
 }
 
 constexpr std::array kHandPolicies{
     hand_entry<TacDexGrasp>(),
+    hand_entry<TactileSynergy>(),
 };
 
 template <class E, std::size_t N>
@@ -148,9 +160,13 @@ std::vector<ParamInfo> hand_policy_params(std::string_view policy) {
   return find(kHandPolicies, kHandPolicyKind, policy).describe();
 }
 
-std::unique_ptr<HandPolicy> make_hand_policy(std::string_view policy, const ParamValues& values, int joints,
-                                             int sensors) {
-  return find(kHandPolicies, kHandPolicyKind, policy).make(values, joints, sensors);
+std::unique_ptr<HandPolicy> make_hand_policy(std::string_view policy, const ParamValues& values,
+                                             const HandPolicyContext& context) {
+  return find(kHandPolicies, kHandPolicyKind, policy).make(values, context);
+}
+
+void check_hand_policy_params(std::string_view policy, const ParamValues& values) {
+  find(kHandPolicies, kHandPolicyKind, policy).check(values);
 }
 
 }  // namespace griplab::policies

@@ -9,7 +9,8 @@
 //   policies:          "load_grip_filter" (LoadGripFilter), "proportional" (ProportionalGrip),
 //                      "open_loop" (OpenLoopGrip)
 //   force controllers: "ideal" (IdealForceSource), "pd" (PdForceController)
-//   hand policies:     "tacdexgrasp" (TacDexGrasp), for articulated hands (hand_policy.h)
+//   hand policies:     "tacdexgrasp" (TacDexGrasp), "tactile_synergy" (TactileSynergy), for
+//                      articulated hands (hand_policy.h)
 //
 // Every function throws std::invalid_argument for an unknown name (listing the valid names), an
 // unknown key or, with MissingKeys::reject, a missing key (listing the valid keys), and for bad
@@ -62,9 +63,10 @@ struct RegistryEntryInfo {
 [[nodiscard]] std::vector<RegistryEntryInfo> list_hand_policies();
 /// The parameter fields of hand policy `policy`.
 [[nodiscard]] std::vector<ParamInfo> hand_policy_params(std::string_view policy);
-/// Builds hand policy `policy` from `values` (defaults for keys not given) for a hand of
-/// `joints` joints and `sensors` tactile sensors.
+/// Builds hand policy `policy` from `values` (defaults for keys not given) for `context`.
 [[nodiscard]] std::unique_ptr<HandPolicy> make_hand_policy(std::string_view policy, const ParamValues& values,
-                                                           int joints, int sensors);
+                                                           const HandPolicyContext& context);
+/// Checks `values` for hand policy `policy` (unknown keys, ranges) without building it.
+void check_hand_policy_params(std::string_view policy, const ParamValues& values);
 
 }  // namespace griplab::policies

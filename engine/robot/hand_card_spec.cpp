@@ -59,7 +59,42 @@ void check_fingers(CardCheck& c, const RobotDescription& robot, const HandCardSp
   }
 }
 
+void check_synergies(CardCheck& c, const HandCardSpec& card) {
+  std::set<std::string> seen;
+  for (const SynergySpec& s : card.synergies) {
+    const std::string key = "hand.synergies \"" + s.name + "\"";
+    c.require(seen.insert(s.name).second, key, "is named twice");
+    c.require(card.finger_index("thumb") >= 0 && card.finger_index("index") >= 0, key,
+              "a synergy needs fingers named \"thumb\" and \"index\"");
+    c.require(s.min_size_m > 0.0 && s.min_size_m < 0.5, key + ".min_size_m", "must be in (0, 0.5)");
+    const int index = card.finger_index("index");
+    for (const std::string& name : s.follow_index) {
+      const int f = card.finger_index(name);
+      c.require(f >= 0 && name != "thumb" && name != "index", key + ".follow_index",
+                "\"" + name + "\" is not a finger other than the thumb and the index");
+      if (f < 0 || index < 0) continue;
+      c.require(card.fingers[static_cast<std::size_t>(f)].joints.size() ==
+                    card.fingers[static_cast<std::size_t>(index)].joints.size(),
+                key + ".follow_index", "\"" + name + "\" has not as many joints as the index finger");
+    }
+  }
+}
+
 }  // namespace
+
+int HandCardSpec::finger_index(const std::string& finger) const {
+  for (std::size_t i = 0; i < fingers.size(); ++i) {
+    if (fingers[i].name == finger) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+const SynergySpec* HandCardSpec::synergy(const std::string& type) const {
+  for (const SynergySpec& s : synergies) {
+    if (s.name == type) return &s;
+  }
+  return nullptr;
+}
 
 std::vector<std::string> HandCardSpec::validate(const RobotDescription& robot) const {
   CardCheck c(*this);
@@ -87,6 +122,7 @@ std::vector<std::string> HandCardSpec::validate(const RobotDescription& robot) c
                   " does not have");
   }
   check_fingers(c, robot, *this);
+  check_synergies(c, *this);
   return std::move(c).problems();
 }
 

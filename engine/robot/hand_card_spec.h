@@ -29,6 +29,16 @@ struct FingerSpec {
   double sensor_radius_m = 0.01;    ///< radius of the pad's sensing region
 };
 
+/// One grasp type of a synergy controller (robot/grasp_synergy_ik.h): the thumb and the index
+/// finger close on each other by inverse kinematics, the fingers in `follow_index` copy the
+/// index finger's joints slot by slot (their joint lists in the same order), the others keep
+/// the pre-grasp posture.
+struct SynergySpec {
+  std::string name;                      ///< "pinch", "tripod", "power"
+  std::vector<std::string> follow_index;  ///< finger names
+  double min_size_m = 0.02;              ///< smallest thumb-index distance solved [m]
+};
+
 struct HandCardSpec {
   std::string name;
   std::filesystem::path card_file;  ///< for messages
@@ -45,6 +55,12 @@ struct HandCardSpec {
   Eigen::VectorXd delta_q_grasp_rad;  ///< closing direction, per unit squeeze step
   std::vector<std::pair<std::string, std::string>> self_collision_exclude;
   std::vector<FingerSpec> fingers;
+  std::vector<SynergySpec> synergies;  ///< [[hand.synergies]]; none for a hand without
+
+  /// Index of the finger named `name` in `fingers`, or -1.
+  [[nodiscard]] int finger_index(const std::string& name) const;
+  /// The synergy named `name`, or null.
+  [[nodiscard]] const SynergySpec* synergy(const std::string& name) const;
 
   /// Every inconsistency with `robot`, as "<card>: <key>: <reason>": unknown links and
   /// joints, postures outside the joint limits, vectors of the wrong length, non-positive

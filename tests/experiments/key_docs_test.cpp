@@ -58,9 +58,10 @@ double nudge(double bound, double direction) {
 /// Keys whose bounds meet another key's check (the step count, the lift protocol), so a value
 /// on the documented bound alone is refused for a different reason.
 bool bounds_meet_other_checks(const std::string& key) {
-  // protocol.push_N: any push is refused on the default experiment's pinch gripper.
+  // protocol.push_N, place_s and receiver_weights: any push, place phase or receiver is
+  // refused on the default experiment's pinch gripper.
   return key == "protocol.max_steps" || key == "protocol.max_sim_s" || key == "world.time_step_s" ||
-         key == "protocol.push_N";
+         key == "protocol.push_N" || key == "protocol.place_s" || key == "protocol.receiver_weights";
 }
 
 class KeyDocs : public ::testing::Test {

@@ -4,6 +4,8 @@
 
 #include "policies/tacdexgrasp.h"
 
+#include "tests/support/facing_sensors.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -17,18 +19,9 @@ namespace {
 constexpr double kTight = 1e-12;
 constexpr int kJoints = 4;
 
-// Two fingertip sensors facing each other across an object on the x axis: sensor 0 on the -x
-// side, its z_T (towards the object) along +x; sensor 1 on the +x side, z_T along -x. Both have
-// x_T = +z (world up), so a reading's shear along x_T is the force on the sensor along +z.
+// Two fingertip sensors facing each other across an object on the x axis (facing_sensors.h).
 TactileObservation sensor(double side, double normal_N, double shear_up_N) {
-  TactileObservation t;
-  Eigen::Matrix3d R;
-  const Eigen::Vector3d z_T(side, 0.0, 0.0), x_T(0.0, 0.0, 1.0);
-  R << x_T, z_T.cross(x_T), z_T;
-  t.T_W_T.linear() = R;
-  t.normal_N = normal_N;
-  t.shear_T = Eigen::Vector2d(shear_up_N, 0.0);
-  return t;
+  return test_support::facing_sensor(side, normal_N, shear_up_N);
 }
 
 HandObservation pair_observation(double normal_N, double shear_up_N) {

@@ -7,6 +7,8 @@
 #include "experiments/hand_trial.h"
 #include "experiments/trace_writer.h"
 
+#include "tests/support/leap_hand_model.h"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -16,16 +18,7 @@
 namespace griplab::experiments {
 namespace {
 
-std::shared_ptr<const engine::HandModel> leap_hand() {
-  static const auto model = [] {
-    LoadedHand loaded = load_hand_card(GRIPLAB_SOURCE_DIR "/assets/hands/leap_hand.toml");
-    auto m = std::make_shared<engine::HandModel>();
-    m->card = std::move(loaded.card);
-    m->robot = std::move(loaded.robot);
-    return m;
-  }();
-  return model;
-}
+std::shared_ptr<const engine::HandModel> leap_hand() { return test_support::leap_hand_model(); }
 
 HandTrialInputs cube_lift(double mass_kg, double mu) {
   HandTrialInputs in;
