@@ -216,6 +216,7 @@ Experiment::Experiment(ExperimentFile file) : file_(std::move(file)) {
   if (with_handover_) {
     measure_keys_.insert(measure_keys_.end(), kHandoverMeasureKeys.begin(), kHandoverMeasureKeys.end());
   }
+  if (file_.report_table == PaperTable::league) measure_keys_.emplace_back(kGraspTimeKey);
   check_draw_supports();
 }
 
@@ -397,17 +398,36 @@ void Experiment::apply_hand_card(FlatConfig& cfg, ResolvedTrial& r) const {
 
 ResolvedTrial Experiment::resolve(std::uint64_t trial) const { return resolve_at(trial, {}); }
 
+std::uint64_t Experiment::seed_index(std::uint64_t trial) const {
+  if (file_.paired_axes.empty()) return trial;
+  // The group's grid coordinates, the paired axes' set to their first value.
+  std::uint64_t rest = trial / file_.trials_per_group;
+  std::uint64_t group = 0;
+  std::uint64_t stride = 1;
+  for (std::size_t i = file_.sweep.size(); i-- > 0;) {
+    const SweepAxis& axis = file_.sweep[i];
+    const std::uint64_t n = axis.values.size();
+    const bool paired = std::find(file_.paired_axes.begin(), file_.paired_axes.end(), axis.key) != file_.paired_axes.end();
+    group += (paired ? 0 : rest % n) * stride;
+    stride *= n;
+    rest /= n;
+  }
+  return group * file_.trials_per_group + trial % file_.trials_per_group;
+}
+
 ResolvedTrial Experiment::resolve_at(std::uint64_t trial, const DrawEnd& end) const {
   ResolvedTrial r;
   r.group = trial / file_.trials_per_group;
-  const std::uint64_t seed = engine::trial_seed(file_.seed, trial);
+  const std::uint64_t seed = engine::trial_seed(file_.seed, seed_index(trial));
   r.inputs.seed = seed;
 
   FlatConfig cfg = file_.fixed;
   std::uint64_t rest = r.group;
   for (std::size_t i = file_.sweep.size(); i-- > 0;) {
     const SweepAxis& axis = file_.sweep[i];
-    cfg[axis.key] = axis.values[rest % axis.values.size()];
+    const std::size_t at = rest % axis.values.size();
+    cfg[axis.key] = axis.values[at];
+    for (const auto& [key, value] : axis.linked[at]) cfg[key] = value;
     rest /= axis.values.size();
   }
   // The object card fills what the file, the grid and --set left open.
@@ -572,11 +592,20 @@ TrialRow Experiment::run_traced(std::uint64_t trial, const TraceSink& trace,
       HandTrialInputs in = hand_trial_inputs(r);
       in.place_measures = with_place_;
       in.handover_measures = with_handover_;
+      in.grasp_time_measure = file_.report_table == PaperTable::league;
       row.metrics = run_hand_trial(in, hand_trace);
     } else {
       auto policy = policies::make_policy(r.policy_name, r.policy_params);
       auto controller = policies::make_force_controller(r.controller_name, r.controller_params);
-      row.metrics = run_pinch_trial(r.inputs, *policy, *controller, trace);
+      TrialInputs in = r.inputs;
+      in.grasp_time_measure = file_.report_table == PaperTable::league;
+      row.metrics = run_pinch_trial(in, *policy, *controller, trace);
+      if (in.grasp_time_measure) {
+        // A pinch trial has only the grasp time, the experiment's last column.
+        std::vector<double> m(measure_keys_.size(), std::numeric_limits<double>::quiet_NaN());
+        m.back() = row.metrics.measures.empty() ? m.back() : row.metrics.measures.front();
+        row.metrics.measures = std::move(m);
+      }
     }
   } catch (const InputError& e) {
     row.metrics.invalid_reason = e.what();

@@ -2,7 +2,8 @@
 // An experiment file turned into an indexed list of trials (experiments/trial_source.h).
 //
 // Trial t: group g = t / trials_per_group picks the grid point; the trial's seed is
-// engine::trial_seed(master seed, t); its random draws use Rng(splitmix64(seed ^ kDrawStream))
+// engine::trial_seed(master seed, t) (with experiment.paired_axes: that of the same trial in
+// the group at the paired axes' first values, so paired groups draw alike); its random draws use Rng(splitmix64(seed ^ kDrawStream))
 // and its sensor noise Rng(seed), so adding a random parameter does not change the noise.
 // Values are resolved in this order, later winning: object card < fixed file values and
 // --set < grid point < random draws.
@@ -93,6 +94,9 @@ class Experiment final : public TrialSource {
     bool high = false;
   };
   [[nodiscard]] ResolvedTrial resolve_at(std::uint64_t trial, const DrawEnd& end) const;
+  /// The trial index whose seed trial `trial` takes: itself, or with experiment.paired_axes
+  /// the same trial of the group at the paired axes' first values.
+  [[nodiscard]] std::uint64_t seed_index(std::uint64_t trial) const;
   /// Every bounded draw at both ends of its support resolves to valid settings, in every
   /// group. Throws InputError.
   void check_draw_supports() const;

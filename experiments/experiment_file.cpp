@@ -52,6 +52,13 @@ ConfigValue leaf_value(const std::filesystem::path& file, const std::string& key
   return v;
 }
 
+/// The `value` of an axis value written as an inline table (SweepAxis::linked).
+const toml::node* linked_value(const std::filesystem::path& file, const std::string& key, const toml::table& t) {
+  const toml::node* v = t.get("value");
+  if (!v) fail(where(file, t), key, "a linked axis value is a table { value = v, \"other.key\" = x, ... }");
+  return v;
+}
+
 /// Flattens `table` into `out` with `prefix`; mesh paths become absolute.
 void flatten(const std::filesystem::path& file, const toml::table& table, const std::string& prefix,
              FlatConfig& out) {
@@ -93,7 +100,10 @@ std::vector<ConfigValue> axis_values(const std::filesystem::path& file, const st
   std::vector<ConfigValue> values;
   const std::string origin = where(file, node);
   if (const auto* a = node.as_array()) {
-    for (const toml::node& item : *a) values.push_back(leaf_value(file, key, item));
+    for (const toml::node& item : *a) {
+      const toml::table* linked = item.as_table();
+      values.push_back(leaf_value(file, key, linked ? *linked_value(file, key, *linked) : item));
+    }
   } else if (const auto* t = node.as_table()) {
     const auto start = (*t)["start"].value<double>();
     const auto stop = (*t)["stop"].value<double>();
@@ -210,6 +220,27 @@ void collect_random(const std::filesystem::path& file, const toml::table& table,
   }
 }
 
+/// The settings linked to each value of an axis (SweepAxis::linked).
+std::vector<FlatConfig> axis_links(const std::filesystem::path& file, const std::string& key, const toml::node& node) {
+  std::vector<FlatConfig> links;
+  const toml::array* a = node.as_array();
+  if (!a) return links;
+  for (const toml::node& item : *a) {
+    FlatConfig linked;
+    if (const toml::table* t = item.as_table()) {
+      for (const auto& [lk, ln] : *t) {
+        const std::string other(lk.str());
+        if (other == "value") continue;
+        if (other == key) fail(where(file, ln), key, "a linked setting cannot be the axis itself");
+        if (ln.is_table()) fail(where(file, ln), key + ": " + other, "expected a value, not a table");
+        linked[other] = leaf_value(file, other, ln);
+      }
+    }
+    links.push_back(std::move(linked));
+  }
+  return links;
+}
+
 void collect_sweep(const std::filesystem::path& file, const toml::table& table,
                    const std::string& prefix, std::vector<SweepAxis>& out) {
   for (const auto& [k, node] : table) {
@@ -218,9 +249,37 @@ void collect_sweep(const std::filesystem::path& file, const toml::table& table,
     if (t && !t->contains("start")) {
       collect_sweep(file, *t, key + ".", out);
     } else {
-      out.push_back({key, axis_values(file, key, node)});
+      SweepAxis axis{key, axis_values(file, key, node), axis_links(file, key, node)};
+      axis.linked.resize(axis.values.size());
+      out.push_back(std::move(axis));
     }
   }
+}
+
+/// "fragile: egg, tomato; fruit: ycb_plum" -> [(fragile, [egg, tomato]), (fruit, [ycb_plum])].
+std::vector<ObjectFamily> parse_families(const std::string& origin, const std::string& text) {
+  std::vector<ObjectFamily> families;
+  const auto trim = [](std::string s) {
+    s.erase(0, s.find_first_not_of(" \t"));
+    s.erase(s.find_last_not_of(" \t") + 1);
+    return s;
+  };
+  std::stringstream blocks(text);
+  for (std::string block; std::getline(blocks, block, ';');) {
+    if (trim(block).empty()) continue;
+    const auto colon = block.find(':');
+    if (colon == std::string::npos || trim(block.substr(0, colon)).empty()) {
+      fail(origin, "report.families", "\"" + trim(block) + "\": expected \"family: object, object\"");
+    }
+    ObjectFamily f{trim(block.substr(0, colon)), {}};
+    std::stringstream names(block.substr(colon + 1));
+    for (std::string name; std::getline(names, name, ',');) {
+      if (!trim(name).empty()) f.objects.push_back(trim(name));
+    }
+    if (f.objects.size() > kMaxAxisValues) fail(origin, "report.families", "too many objects");
+    families.push_back(std::move(f));
+  }
+  return families;
 }
 
 constexpr const char* kTraceTrialsKey = "report.trace_trials";
@@ -363,7 +422,11 @@ std::vector<KeyInfo> experiment_file_keys() {
        "largest grid the file may define; a bigger one is refused"},
       {"experiment.max_trials", whole(d.max_trials), "1", "whole number >= 1",
        "largest trial count the file may define; a bigger one is refused"},
-      {"report.table", "\"none\"", "", "bands | none", "paper table laid out by report.key"},
+      {"experiment.paired_axes", "[]", "", "[sweep] keys",
+       "axes whose values share their trials' seeds (paired comparisons: the same draws for each value)"},
+      {"report.table", "\"none\"", "", "bands | league | none", "paper table (or league.md) laid out by report.key"},
+      {"report.families", "\"\"", "", "\"family: object, object; family: ...\"",
+       "league.md's column blocks: object cards by family (the others: \"other\")"},
       {"report.key", "\"\"", "", "a [sweep] key", "the swept key the paper table is laid out by"},
       {"report.trace_trials", "[]", "", "trial indices < trial count",
        "trials traced after an unsharded run (trace CSV and figure)"},
@@ -429,6 +492,14 @@ ExperimentFile load_experiment(const std::filesystem::path& path,
           e.name = en.value<std::string>().value_or(e.name);
         } else if (key == "experiment.description") {
           e.description = en.value<std::string>().value_or("");
+        } else if (key == "experiment.paired_axes") {
+          const toml::array* list = en.as_array();
+          if (!list) fail(where(path, en), key, "expected a list of [sweep] keys");
+          for (const toml::node& item : *list) {
+            const auto name = item.value<std::string>();
+            if (!name) fail(where(path, item), key, "expected a list of [sweep] keys");
+            e.paired_axes.push_back(*name);
+          }
         } else if (std::uint64_t* field = experiment_integer(e, key)) {
           const auto v = en.value<std::int64_t>();
           const std::int64_t min = key == "experiment.seed" ? 0 : 1;
@@ -439,7 +510,7 @@ ExperimentFile load_experiment(const std::filesystem::path& path,
         } else {
           fail(where(path, en), key,
                "unknown key (valid: name, description, trials_per_group, seed, max_groups, "
-               "max_trials)");
+               "max_trials, paired_axes)");
         }
       }
     } else if (section == "report") {
@@ -456,13 +527,17 @@ ExperimentFile load_experiment(const std::filesystem::path& path,
         if (key == "report.table") {
           if (*text == "bands") {
             e.report_table = PaperTable::bands;
+          } else if (*text == "league") {
+            e.report_table = PaperTable::league;
           } else if (*text != "none") {
-            fail(where(path, rn), key, "\"" + *text + "\": expected \"bands\" or \"none\"");
+            fail(where(path, rn), key, "\"" + *text + "\": expected \"bands\", \"league\" or \"none\"");
           }
         } else if (key == "report.key") {
           e.report_key = *text;
+        } else if (key == "report.families") {
+          e.report_families = parse_families(where(path, rn), *text);
         } else {
-          fail(where(path, rn), key, "unknown key (valid: table, key, trace_trials, snapshot_trials)");
+          fail(where(path, rn), key, "unknown key (valid: table, key, families, trace_trials, snapshot_trials)");
         }
       }
     } else if (section == "sweep") {
@@ -482,6 +557,9 @@ ExperimentFile load_experiment(const std::filesystem::path& path,
   if (e.report_table != PaperTable::none && !swept(e.report_key)) {
     throw InputError(path.string() + ": report.key = \"" + e.report_key +
                      "\": expected one of the [sweep] keys");
+  }
+  for (const std::string& key : e.paired_axes) {
+    if (!swept(key)) throw InputError(path.string() + ": experiment.paired_axes: \"" + key + "\" is not a [sweep] key");
   }
 
   check_sizes(e);
@@ -521,6 +599,7 @@ ExperimentFile load_experiment(const std::filesystem::path& path,
         axis->values.clear();
         for (double x : std::get<std::vector<double>>(v.value)) axis->values.push_back({x, v.origin});
         if (axis->values.empty()) throw InputError("--set " + o + ": a sweep axis needs values");
+        axis->linked.assign(axis->values.size(), FlatConfig{});
         e.text += key + " = " + v.to_text() + "\n";
         continue;
       }

@@ -4,8 +4,10 @@
 //   [experiment]  name, description, trials_per_group, seed
 //   [world] [hand] [object] [scene] [protocol] [sensors.*] [grip] [policy] [force_controller]
 //                 fixed values, by dotted key (see `griplab list keys`)
-//   [sweep]       grid axes: "key" = [v1, v2, ...] or { start, stop, step }
-//   [report]      table = "bands" (a paper-layout table appended to summary.md), key = "...",
+//   [sweep]       grid axes: "key" = [v1, v2, ...] or { start, stop, step }; a value may be
+//                 an inline table { value = v, "other.key" = x } that sets other keys with it
+//   [report]      table = "bands" (a paper-layout table appended to summary.md) or "league"
+//                 (league.md, experiments/league_report.h), key = "...", families = "...",
 //                 trace_trials = [i, j, ...] (trials whose force traces are overlaid in
 //                 plots/traces.svg after a run, experiments/trace_overlay.h)
 //   [random]      per-trial draws: "key" = { relative = r, min = lo, max = hi } | { uniform = [lo, hi] } |
@@ -26,9 +28,19 @@
 
 namespace griplab::experiments {
 
+/// A named group of object cards, for the league's column blocks (league_report.h).
+struct ObjectFamily {
+  std::string name;
+  std::vector<std::string> objects;
+};
+
 struct SweepAxis {
   std::string key;
   std::vector<ConfigValue> values;
+  /// Per value, the settings that come with it: an axis value written as an inline table
+  /// { value = v, "other.key" = x, ... } sets the other keys at that grid point too (a league's
+  /// policy brings its hand). Empty tables for plain values; the same length as `values`.
+  std::vector<FlatConfig> linked;
 };
 
 enum class DistributionKind { relative, uniform, normal, log_uniform, choice };
@@ -59,12 +71,17 @@ struct ExperimentFile {
   std::uint64_t seed = 1;
   std::uint64_t max_groups = kDefaultMaxGroups;
   std::uint64_t max_trials = kDefaultMaxTrials;
+  /// [experiment] paired_axes: swept keys whose values share their trials' seeds, so that
+  /// groups differing only along them draw the same masses, friction and noise (a paired
+  /// comparison). Empty: every trial has its own seed.
+  std::vector<std::string> paired_axes;
   FlatConfig fixed;                 ///< every value that is neither swept nor random
   std::vector<SweepAxis> sweep;     ///< in key order
   std::vector<RandomDraw> random;   ///< in key order
   std::string text;                 ///< the file's text followed by the --set overrides
   PaperTable report_table = PaperTable::none;
   std::string report_key;           ///< the swept key the paper table is laid out by
+  std::vector<ObjectFamily> report_families;  ///< [report] families (league.md)
   /// Trial indices to trace after an unsharded run, each < trial_count(), none twice.
   std::vector<std::uint64_t> trace_trials;
   /// Set (to one line for the user) when the file's trace_trials were dropped because

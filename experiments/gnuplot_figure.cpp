@@ -104,4 +104,12 @@ std::string render_figure(const fs::path& gnuplot, const fs::path& dir, const st
   return {};
 }
 
+DrawnFigure draw_figure(const std::filesystem::path& gnuplot, const std::filesystem::path& dir,
+                        const std::string& name) {
+  if (!can_run_gnuplot(gnuplot)) return {{}, "gnuplot not found: wrote " + name + ".gp only"};
+  DrawnFigure drawn{{}, render_figure(gnuplot, dir, name)};
+  if (drawn.note.empty()) drawn.svg = dir / (name + ".svg");
+  return drawn;
+}
+
 }  // namespace griplab::experiments

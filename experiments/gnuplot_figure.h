@@ -36,4 +36,14 @@ namespace griplab::experiments {
 [[nodiscard]] std::string render_figure(const std::filesystem::path& gnuplot,
                                         const std::filesystem::path& dir, const std::string& name);
 
+/// A figure drawn by draw_figure: its SVG, or why there is none.
+struct DrawnFigure {
+  std::filesystem::path svg;  ///< DIR/NAME.svg; empty if it was not drawn
+  std::string note;           ///< empty when drawn
+};
+
+/// render_figure when `gnuplot` can run; else a note that only the script NAME.gp was written.
+[[nodiscard]] DrawnFigure draw_figure(const std::filesystem::path& gnuplot, const std::filesystem::path& dir,
+                                      const std::string& name);
+
 }  // namespace griplab::experiments

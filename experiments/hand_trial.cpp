@@ -65,6 +65,7 @@ class HandLift final {
       q_command_ = closed_posture();
       policy_->start(scene_.hand().joints().q, q_command_);
     }
+    if (phase_ == Phase::close && next == Phase::squeeze) grasp_time_s_ = scene_.time_s() - phase_start_s_;
     if (next == Phase::place) {
       judge_handoff();
       T_W_H_place_ = T_W_H_last_;
@@ -162,6 +163,7 @@ class HandLift final {
   ReleaseWatch watch_;
   bool judged_ = false;
   bool handoff_slipped_ = false;
+  double grasp_time_s_ = std::numeric_limits<double>::quiet_NaN();
 };
 
 void HandLift::build_finger_directions() {
@@ -377,6 +379,7 @@ std::vector<double> HandLift::protocol_measures() const {
                     : std::vector<double>(kHandoverMeasureKeys.size(), ReleaseWatch::kNaN);
     m.insert(m.end(), handover.begin(), handover.end());
   }
+  if (in_.grasp_time_measure) m.push_back(grasp_time_s_);
   return m;
 }
 

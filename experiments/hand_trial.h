@@ -79,6 +79,7 @@ struct HandTrialInputs {
   /// every trial of one experiment has the same measure columns.
   bool place_measures = false;
   bool handover_measures = false;
+  bool grasp_time_measure = false;  ///< kGraspTimeKey, last (a league's column)
 };
 
 /// One row of a hand trial's time series (`griplab trace`), the state after a step.

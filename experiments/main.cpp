@@ -6,6 +6,8 @@
 #include "experiments/hand_trial.h"
 #include "experiments/mpi_runner.h"
 #include "experiments/number_format.h"
+#include "experiments/league_report.h"
+#include "experiments/gnuplot_figure.h"
 #include "experiments/paper_tables.h"
 #include "experiments/release_report.h"
 #include "experiments/release_watch.h"
@@ -98,9 +100,16 @@ void append_paper_table(const Experiment& e, const std::filesystem::path& out_di
   const bool releases = measured(kPlaceMeasureKeys.front()) || measured(kHandoverMeasureKeys.front());
   if (e.file().report_table == PaperTable::none && !releases) return;
   const ResultStore store = ResultStore::open(out_dir / "results.sqlite");
-  const std::string table =
+  std::string table =
       paper_table_markdown(summarize(store), e.file().report_table, e.file().report_key) +
       release_report_markdown(store);
+  if (e.file().report_table == PaperTable::league) {
+    const LeagueFiles league = write_league(store, e.file().report_families, out_dir, find_gnuplot());
+    if (!league.note.empty()) std::cerr << "griplab: league figure: " << league.note << "\n";
+    // summary.md carries the league's tables too, after its own (it is what a run prints).
+    std::string text = league_markdown(store, e.file().report_families);
+    table += "\n" + text.substr(text.find("## "));
+  }
   std::ifstream in(out_dir / "summary.md");
   std::ostringstream text;
   text << in.rdbuf() << table;

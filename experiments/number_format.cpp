@@ -5,6 +5,8 @@
 #include <array>
 #include <charconv>
 #include <cmath>
+#include <iomanip>
+#include <sstream>
 #include <system_error>
 
 namespace griplab::experiments {
@@ -57,6 +59,13 @@ std::optional<std::uint64_t> parse_uint64(std::string_view text) {
     value = 10 * value + digit;
   }
   return value;
+}
+
+std::string format_fixed(double value, int digits) {
+  if (!std::isfinite(value)) return "–";
+  std::ostringstream os;
+  os << std::fixed << std::setprecision(digits) << value;
+  return os.str();
 }
 
 }  // namespace griplab::experiments

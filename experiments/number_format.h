@@ -17,6 +17,10 @@ namespace griplab::experiments {
 /// The shortest text that parse_number() turns back into exactly `value`.
 [[nodiscard]] std::string format_number(double value);
 
+/// `value` rounded to `digits` decimals for tables a person reads ("–" for NaN and infinities);
+/// not for files read back (those take format_number).
+[[nodiscard]] std::string format_fixed(double value, int digits);
+
 /// Appends format_number(value) to `out` without a temporary string (for hot report loops).
 void append_number(std::string& out, double value);
 

@@ -105,6 +105,7 @@ std::string paper_table_markdown(const SweepSummary& summary, PaperTable table,
   switch (table) {
     case PaperTable::none: return {};
     case PaperTable::bands: return bands(summary, key);
+    case PaperTable::league: return {};
   }
   return {};
 }

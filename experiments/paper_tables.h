@@ -7,6 +7,8 @@
 //            merged into one "lo-hi | result" row. A value's result is "all slip" when every
 //            trial of every object slipped, "all safe" when every trial held, otherwise the
 //            objects damaged in most of their trials ("muffin damage"), else "mixed".
+//   "league" a league of policies (league_report.h): league.md beside summary.md, not here;
+//            its trials also measure their grasp time.
 
 #include "experiments/report_writers.h"
 
@@ -14,7 +16,7 @@
 
 namespace griplab::experiments {
 
-enum class PaperTable { none, bands };
+enum class PaperTable { none, bands, league };
 
 /// Markdown of `table` for `summary`, keyed by the swept parameter `key`. Empty for `none`.
 /// Throws InputError if `key` is not a numeric swept key.

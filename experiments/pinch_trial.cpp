@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 namespace griplab::experiments {
@@ -50,6 +51,7 @@ class PinchLift final {
   static constexpr int kPads = 2;
 
   void enter(Phase next) {
+    if (phase_ == Phase::close && next == Phase::squeeze) grasp_time_s_ = scene_.time_s() - phase_start_s_;
     phase_ = next;
     phase_start_s_ = scene_.time_s();
   }
@@ -59,6 +61,7 @@ class PinchLift final {
   void finish();
 
   const TrialInputs& in_;
+  double grasp_time_s_ = std::numeric_limits<double>::quiet_NaN();
   const TrialProtocol& pr_;
   policies::GripPolicy& policy_;
   policies::GripForceController& controller_;
@@ -194,6 +197,7 @@ void PinchLift::emit_trace() {
 /// The outcome from the state the trial ended in.
 void PinchLift::finish() {
   m_.sim_s = scene_.time_s();
+  if (in_.grasp_time_measure) m_.measures.push_back(grasp_time_s_);
   m_.final_grip_N = 0.5 * (ideal_pad_[0].normal_N + ideal_pad_[1].normal_N);
   m_.slip_mm = 1e3 * slip_.since_lift_m();
   m_.lift_mm = 1e3 * (scene_.object_state().T_W_B.translation().z() - z0_object_);

@@ -55,7 +55,14 @@ struct TrialInputs {
   /// scene's; no pre-grasp ends the trial as no_grasp.
   engine::GraspSource grasp_source = engine::GraspSource::bounding_box;
   engine::GraspPredictionSettings prediction;
+  /// Report the grasp time (kGraspTimeKey) as the trial's one measure (a league's column).
+  bool grasp_time_measure = false;
 };
+
+/// The measure of a league's trials: from the start of the close to the grasp being made (both
+/// pads, or every finger, in touch; for a hand policy that closes the hand itself, its grasp
+/// made) [s]; NaN if it never was.
+inline constexpr const char* kGraspTimeKey = "grasp_time_s";
 
 /// The seed of the prediction's depth-camera noise in trial seed `trial_seed`'s trial, a stream
 /// apart from its others.

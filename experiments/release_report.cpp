@@ -35,13 +35,6 @@ std::string share(std::uint64_t k, std::uint64_t n) {
   return os.str();
 }
 
-double median(std::vector<double> v) {
-  if (v.empty()) return std::nan("");
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
 std::string place_section(const ResultStore& store, const std::vector<std::size_t>& col) {
   std::uint64_t n = 0, false_releases = 0, prompt = 0, carried = 0, free = 0;
   std::vector<double> delays_s;
@@ -69,12 +62,12 @@ std::string place_section(const ResultStore& store, const std::vector<std::size_
   os << "| carried without a drop | " << share(carried, n) << " |\n";
   os << "| fingers free at the end | " << share(free, n) << " |\n";
   const double largest_delay_s = delays_s.empty() ? std::nan("") : *std::max_element(delays_s.begin(), delays_s.end());
-  os << "| release delay after the support contact, median / largest (s) | " << format_number(median(delays_s))
-     << " / " << format_number(largest_delay_s) << " |\n";
-  os << "| slip during lift and transport, mean / largest (mm) | " << format_number(slip_mm.mean()) << " / "
-     << format_number(slip_mm.max()) << " |\n";
-  os << "| peak fingertip force, mean / largest (N) | " << format_number(peak_N.mean()) << " / "
-     << format_number(peak_N.max()) << " |\n";
+  os << "| release delay after the support contact, median / largest (s) | " << format_fixed(median(delays_s), 3)
+     << " / " << format_fixed(largest_delay_s, 3) << " |\n";
+  os << "| slip during lift and transport, mean / largest (mm) | " << format_fixed(slip_mm.mean(), 2) << " / "
+     << format_fixed(slip_mm.max(), 1) << " |\n";
+  os << "| peak fingertip force, mean / largest (N) | " << format_fixed(peak_N.mean(), 2) << " / "
+     << format_fixed(peak_N.max(), 2) << " |\n";
   return os.str();
 }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -74,5 +75,14 @@ double RunningStats::std() const {
 
 double RunningStats::min() const { return count_ == 0 ? kNaN : min_; }
 double RunningStats::max() const { return count_ == 0 ? kNaN : max_; }
+
+double median(std::vector<double> values) {
+  if (values.empty()) return std::numeric_limits<double>::quiet_NaN();
+  const std::size_t n = values.size();
+  std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(n / 2), values.end());
+  const double upper = values[n / 2];
+  if (n % 2 == 1) return upper;
+  return 0.5 * (*std::max_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(n / 2)) + upper);
+}
 
 }  // namespace griplab::experiments

@@ -16,6 +16,7 @@
 
 #include <cstdint>
 #include <limits>
+#include <vector>
 
 namespace griplab::experiments {
 
@@ -45,6 +46,9 @@ struct ProportionDifference {
 [[nodiscard]] ProportionDifference proportion_difference(std::uint64_t k1, std::uint64_t n1,
                                                          std::uint64_t k2, std::uint64_t n2,
                                                          double z = kZ95);
+
+/// The median of `values` (the mean of the middle two for an even count); NaN when empty.
+[[nodiscard]] double median(std::vector<double> values);
 
 /// Count, mean, standard deviation, minimum and maximum of a stream of values in O(1) memory.
 /// Mean and variance use Welford's update, which stays accurate for long streams:

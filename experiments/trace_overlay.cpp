@@ -3,7 +3,9 @@
 #include "engine/input_error.h"
 #include "experiments/number_format.h"
 #include "experiments/report_writers.h"
+#include "experiments/synergy_figure.h"
 #include "experiments/trace_writer.h"
+#include "policies/tactile_synergy.h"
 
 #include <algorithm>
 #include <array>
@@ -198,16 +200,18 @@ TraceOverlayResult write_trace_overlay(const Experiment& experiment,
   }
   const std::string title = experiment.name() + ": force traces of trials " + index_list_text(trials);
   r.script = plots / "traces.gp";
-  const std::string plot = hand ? hand_overlay_plot(title, files, legends, *hand) : overlay_plot(title, files, legends);
+  const bool synergy = hand && std::all_of(r.rows.begin(), r.rows.end(), [](const TrialRow& row) {
+    return row.policy == policies::TactileSynergy::kName;
+  });
+  const std::string plot = synergy ? synergy_overlay_plot(title, files, r.csvs, legends, hand_trace_columns(*hand))
+                           : hand  ? hand_overlay_plot(title, files, legends, *hand)
+                                   : overlay_plot(title, files, legends);
   const int height = hand ? std::max(750, 260 * static_cast<int>(trials.size())) : 750;
   write_file_atomically(r.script, "# griplab " + title + "\nset datafile separator ','\n" +
                                       render_lines("traces", plot, 1200, height));
-  if (!can_run_gnuplot(options.gnuplot)) {
-    r.note = "gnuplot not found: wrote " + r.script.string() + " only";
-    return r;
-  }
-  r.note = render_figure(options.gnuplot, plots, "traces");
-  if (r.note.empty()) r.figure = plots / "traces.svg";
+  const DrawnFigure drawn = draw_figure(options.gnuplot, plots, "traces");
+  r.figure = drawn.svg;
+  r.note = drawn.note;
   return r;
 }
 

@@ -202,13 +202,9 @@ TraceResult write_trace(const Experiment& experiment, std::uint64_t trial,
                              "set title " + gnuplot_string(title) + "\n" +
                              render_lines("trace", plot, 1000, 600);
   write_file_atomically(dir / "trace.gp", script);
-  const std::filesystem::path gnuplot = find_gnuplot();
-  if (gnuplot.empty()) {  // find_gnuplot returns a runnable gnuplot or nothing
-    r.note = "gnuplot not found: wrote trace.gp only";
-    return r;
-  }
-  r.note = render_figure(gnuplot, dir, "trace");
-  if (r.note.empty()) r.figure = dir / "trace.svg";
+  const DrawnFigure drawn = draw_figure(find_gnuplot(), dir, "trace");
+  r.figure = drawn.svg;
+  r.note = drawn.note;
   return r;
 }
 

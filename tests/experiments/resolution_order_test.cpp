@@ -3,6 +3,8 @@
 // last axis fastest; draws within their supports.
 
 #include "experiments/experiment.h"
+
+#include "engine/input_error.h"
 #include "test_files.h"
 
 #include <gtest/gtest.h>
@@ -103,6 +105,55 @@ TEST(Resolution, AShapeOrMeshFromAStrongerSourceDecidesTheShape) {
   const std::string egg = std::string(GRIPLAB_SOURCE_DIR) + "/assets/meshes/egg.obj";
   const Experiment meshed(load_experiment(boxed_file, {"object.mesh=" + egg}));
   EXPECT_EQ(meshed.resolve(0).inputs.scene.object.shape, engine::ShapeKind::mesh);
+}
+
+}  // namespace
+}  // namespace griplab::experiments
+
+namespace griplab::experiments {
+namespace {
+
+constexpr const char* kLinkedAndPaired = R"([experiment]
+trials_per_group = 3
+seed = 11
+paired_axes = ["policy.name"]
+[object]
+card = "egg"
+[sweep]
+"object.mu" = [0.5, 0.9]
+"policy.name" = [{ value = "open_loop", "grip.initial_N" = 2.5 }, { value = "proportional" }]
+[random]
+"object.mass_kg" = { uniform = [0.05, 0.15] }
+)";
+
+TEST(Resolution, ALinkedAxisValueSetsItsOtherKeysWithIt) {
+  const test::TempDir dir;
+  const Experiment e(load_experiment(write_experiment_file(dir, kLinkedAndPaired), {}));
+  ASSERT_EQ(e.file().group_count(), 4u);
+  EXPECT_EQ(e.resolve(0).policy_name, "open_loop");
+  EXPECT_NEAR(e.resolve(0).policy_params.at("grip_N"), 2.5, 1e-12) << "grip.initial_N came with open_loop";
+  EXPECT_EQ(e.resolve(3).policy_name, "proportional");
+  EXPECT_EQ(e.resolve(3).policy_params.count("grip_N"), 0u);
+}
+
+TEST(Resolution, PairedAxesShareSeedsAndDrawsAndTheOthersDoNot) {
+  const test::TempDir dir;
+  const Experiment e(load_experiment(write_experiment_file(dir, kLinkedAndPaired), {}));
+  for (std::uint64_t k = 0; k < 3; ++k) {
+    // Groups 0 and 1 differ by policy only; groups 0 and 2 by mu.
+    const ResolvedTrial a = e.resolve(k), b = e.resolve(3 + k), c = e.resolve(6 + k);
+    EXPECT_EQ(a.inputs.seed, b.inputs.seed);
+    EXPECT_EQ(a.inputs.scene.object.mass_kg, b.inputs.scene.object.mass_kg);
+    EXPECT_NE(a.inputs.seed, c.inputs.seed);
+  }
+  EXPECT_NE(e.resolve(0).inputs.seed, e.resolve(1).inputs.seed) << "trials within a group keep their own seeds";
+}
+
+TEST(Resolution, PairedAxesMustBeSwept) {
+  const test::TempDir dir;
+  std::string text = kLinkedAndPaired;
+  text.replace(text.find("[\"policy.name\"]"), 15, "[\"object.mass_kg\"]");
+  EXPECT_THROW((void)load_experiment(write_experiment_file(dir, text), {}), griplab::InputError);
 }
 
 }  // namespace

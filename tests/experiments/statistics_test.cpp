@@ -135,3 +135,15 @@ TEST(RunningStats, SmallCases) {
 
 }  // namespace
 }  // namespace griplab::experiments
+
+namespace griplab::experiments {
+namespace {
+
+TEST(Median, OddEvenAndEmpty) {
+  EXPECT_EQ(median({3.0, 1.0, 2.0}), 2.0);
+  EXPECT_EQ(median({4.0, 1.0, 3.0, 2.0}), 2.5);
+  EXPECT_TRUE(std::isnan(median({})));
+}
+
+}  // namespace
+}  // namespace griplab::experiments
