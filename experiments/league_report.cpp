@@ -18,8 +18,8 @@ namespace {
 
 /// Outcome counts of one policy on one set of objects.
 struct Tally {
-  std::uint64_t trials = 0;  ///< simulated: not invalid, not no_grasp
-  std::uint64_t invalid = 0;
+  std::uint64_t trials = 0;   ///< every trial: one that was invalid or found no grasp failed
+  std::uint64_t invalid = 0;  ///< invalid or no_grasp
   std::uint64_t held = 0;
   std::uint64_t slid = 0;
   std::uint64_t dropped = 0;
@@ -29,11 +29,11 @@ struct Tally {
   std::vector<double> grasp_times_s;
 
   void add(const TrialRow& row, std::optional<std::size_t> grasp_time_column) {
+    ++trials;
     if (row.outcome == engine::Outcome::invalid || row.outcome == engine::Outcome::no_grasp) {
       ++invalid;
       return;
     }
-    ++trials;
     held += row.outcome == engine::Outcome::held ? 1 : 0;
     damaged += row.outcome == engine::Outcome::damaged ? 1 : 0;
     if (row.outcome == engine::Outcome::slipped) {
@@ -103,7 +103,7 @@ std::string rate(std::uint64_t k, std::uint64_t n) {
 
 std::string overall_table(const League& league) {
   std::ostringstream os;
-  os << "## League\n\n| policy | trials | invalid | success [95 % CI] | slip | drop | damage | hold normal force (N) "
+  os << "## League\n\n| policy | trials | invalid or no grasp | success [95 % CI] | slip | drop | damage | hold normal force (N) "
         "| peak contact force (N) | grasp time, median (s) |\n|---|---|---|---|---|---|---|---|---|---|\n";
   for (const std::string& p : league.policies) {
     const Tally& t = league.overall.at(p);

@@ -5,11 +5,12 @@
 //
 // league.md:
 //   ## League          one row per policy (its trials' `policy` column, in order of first
-//                      appearance): trials simulated; success (held), slip (slipped, slid at
-//                      most kDropSlip_m: still carried), drop (slipped further: the object
-//                      left the grasp) and damage, each with its Wilson 95 % interval; the
-//                      hold normal force (final_grip_N: the mean over the hand's tactile
-//                      sensors at the end) and the peak single-contact normal force
+//                      appearance): its trials, those invalid or without a grasp (failures,
+//                      as in summary.md); success (held), slip (slipped, slid at most
+//                      kDropSlip_m: still carried), drop (slipped further: the object left the
+//                      grasp) and damage over all its trials, each with its Wilson 95 %
+//                      interval; the hold normal force (final_grip_N: the mean over the hand's
+//                      tactile sensors at the end) and the peak single-contact normal force
 //                      (peak_contact_N), means over the trials that were simulated; the median
 //                      grasp time (grasp_time_s: from the start of the close to the grasp made)
 //   ## Success by object family / ## Damage by object family

@@ -89,7 +89,7 @@ struct TactileSynergyParams {
   double close_speed_m_s = 0.03;     ///< how fast g falls before the first contact [m/s]
   double contact_threshold_N = 0.05;  ///< a sensor is in touch at this normal force [N]
   double release_margin_deg = 10.0;   ///< past 90 deg from gravity before RELEASE [deg]
-  /// Least net tangential force whose direction counts (arming and RELEASE) [N]; below the
+  /// Least net force F whose direction counts (arming and RELEASE) [N]; below the
   /// lightest object's weight (0.2 N) and above the sensors' noise (0.01 N per axis).
   double release_min_N = 0.1;
   /// How long, at every update, the load must point along gravity to arm and against it to
@@ -113,7 +113,7 @@ struct TactileSynergyParams {
                       ValidRange::positive()},
         ParamField<P>{"release_margin_deg", &P::release_margin_deg, "deg",
                       "angle past 90 deg from gravity before RELEASE", ValidRange{0.0, true, 90.0, false}},
-        ParamField<P>{"release_min_N", &P::release_min_N, "N", "least net tangential force whose direction counts",
+        ParamField<P>{"release_min_N", &P::release_min_N, "N", "least net fingertip force whose direction counts",
                       ValidRange::positive()},
         ParamField<P>{"confirm_s", &P::confirm_s, "s", "how long the load must point along (arm) or against (release) gravity",
                       ValidRange{0.0, true, 10.0, true}},
@@ -152,7 +152,7 @@ class TactileSynergy final : public HandPolicy {
   [[nodiscard]] std::string_view name() const override { return kName; }
 
   [[nodiscard]] double grasp_size_m() const { return size_m_; }
-  /// True once the net tangential force has carried the object's weight (header).
+  /// True once the net force F has carried the object's weight (header).
   [[nodiscard]] bool armed() const { return armed_; }
 
  private:
@@ -168,7 +168,7 @@ class TactileSynergy final : public HandPolicy {
   bool established_ = false;
   bool armed_ = false;
   bool carrying_ = false;
-  double load_s_ = 0.0;     ///< how long the net tangential force has carried a load
+  double load_s_ = 0.0;     ///< how long F has carried a load
   double against_s_ = 0.0;  ///< how long it has pointed against gravity past the margin
   double size_m_ = 0.0;
   // The last reading.

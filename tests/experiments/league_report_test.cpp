@@ -58,15 +58,16 @@ TEST(LeagueReport, RowsFamiliesAndPairs) {
   EXPECT_NE(md.find("| a | 4 | 0 | 75.0 % [30.1, 95.4] | 25.0 % [4.6, 69.9] | 0.0 % [0.0, 49.0] | 0.0 % [0.0, 49.0] |"),
             std::string::npos)
       << md;
-  EXPECT_NE(md.find("| b | 3 | 1 | 33.3 % [6.1, 79.2] | 0.0 % [0.0, 56.1] | 33.3 % [6.1, 79.2] | 33.3 % [6.1, 79.2] |"),
+  // b's invalid trial counts as a failure.
+  EXPECT_NE(md.find("| b | 4 | 1 | 25.0 % [4.6, 69.9] | 0.0 % [0.0, 49.0] | 25.0 % [4.6, 69.9] | 25.0 % [4.6, 69.9] |"),
             std::string::npos)
       << md;
   // Family blocks: egg is fragile, the plum falls in "other".
   EXPECT_NE(md.find("| policy | fragile | other |"), std::string::npos) << md;
   EXPECT_NE(md.find("| a | 2 / 2 = 100.0 % | 1 / 2 = 50.0 % |"), std::string::npos) << md;
-  EXPECT_NE(md.find("| b | 1 / 2 = 50.0 % | 0 / 1 = 0.0 % |"), std::string::npos) << md;
-  // Pairwise: 3/4 - 1/3 by Newcombe.
-  const ProportionDifference d = proportion_difference(3, 4, 1, 3);
+  EXPECT_NE(md.find("| b | 1 / 2 = 50.0 % | 0 / 2 = 0.0 % |"), std::string::npos) << md;
+  // Pairwise: 3/4 - 1/4 by Newcombe.
+  const ProportionDifference d = proportion_difference(3, 4, 1, 4);
   std::ostringstream pair;
   pair << std::fixed << std::setprecision(1) << "| a - b | " << 100.0 * d.difference << " | [" << 100.0 * d.ci.lo
        << ", " << 100.0 * d.ci.hi << "] |";
