@@ -1,7 +1,5 @@
 #include "experiments/experiment.h"
 
-#include "engine/robot/grasp_synergy_ik.h"
-
 #include "engine/field_check.h"
 #include "engine/input_error.h"
 #include "engine/object_check.h"

@@ -32,8 +32,9 @@ inline constexpr std::array<std::string_view, 24> kTraceColumns = {
 
 /// The columns of an articulated hand's trace CSV: time, phase, the tared wrist wrench, per
 /// finger (card order) the measured normal and shear in its sensor frame and the ideal
-/// normal, each joint's position and servo torque, the object's position and the palm's
-/// height, and the slip.
+/// normal, each joint's position and servo torque, the hand policy's mu and load, the object's
+/// position and the palm's height, the slip, and a grasp-size policy's size, band, normal
+/// force and tangential load (policies/hand_policy.h GraspEstimate; NaN without one).
 [[nodiscard]] std::vector<std::string> hand_trace_columns(const engine::HandModel& hand);
 
 /// Throws InputError ("--trial I: the experiment has N trials ...") unless

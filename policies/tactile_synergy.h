@@ -39,7 +39,7 @@
 // whole weight.
 //
 // Where this departs from the paper, and why (each seen in syn_pick_place traces on the LEAP
-// Hand, README "Tactile synergy controller"):
+// Hand, README "Tactile synergy controller and the league"):
 //   - The paper compares "the net tangential force" with gravity and sets f_n^des from "the
 //     tangential force". Taken as each contact's part perpendicular to its own normal, that
 //     is the load only where the contact normals oppose each other. The LEAP's thumb and index

@@ -2,7 +2,8 @@
 // policies/tactile_synergy.h): placed on the table it lets go within 0.3 s of the support's
 // first push and never before, and in a handover it lets go of a pull that lifts more than
 // the object's weight, not of one towards the floor or across (the net force on the fingers
-// then still points down: the detector's limit, README "Tactile synergy controller").
+// then still points down: the detector's limit, README "Tactile synergy controller and the
+// league").
 
 #include "engine/robot/grasp_synergy_ik.h"
 #include "experiments/hand_card.h"
