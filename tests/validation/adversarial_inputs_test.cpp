@@ -203,6 +203,26 @@ TEST_F(AdversarialInputs, GraspSourcesAndTheirSettings) {
   expect_refused({"check", "grasp_prediction", "--set", "grasp.margin_m=1"}, "grasp.margin_m = 1");
 }
 
+TEST_F(AdversarialInputs, SynergyPlaceHandoverAndLeagueSettings) {
+  expect_refused({"check", "syn_pick_place", "--set", "grasp.synergy=fist"}, "grasp.synergy = \"fist\"");
+  expect_refused({"check", "syn_pick_place", "--set", "policy.K_m_per_N=-1"}, "policy.K_m_per_N = -1");
+  expect_refused({"check", "syn_pick_place", "--set", "protocol.place_s=1e9"}, "protocol.place_s");
+  expect_refused({"check", "critical_mu", "--set", "protocol.place_s=2"}, "protocol.place_s");
+  expect_refused({"check", "syn_handover", "--set", "protocol.receiver_up=3"}, "protocol.receiver_up = 3");
+  expect_refused({"check", "syn_handover", "--set", "protocol.receiver_start_s=100"}, "protocol.receiver_start_s");
+  const std::string egg = "[experiment]\ntrials_per_group = 1\n[object]\ncard = \"egg\"\n";
+  expect_refused({"check", write("linked_without_value.toml",
+                                 egg + "[sweep]\n\"policy.name\" = [{ name = \"open_loop\" }]\n").string()},
+                 "linked axis value");
+  expect_refused({"check", write("paired_not_swept.toml",
+                                 "[experiment]\ntrials_per_group = 1\npaired_axes = [\"object.mu\"]\n[object]\n"
+                                 "card = \"egg\"\n[sweep]\n\"policy.name\" = [\"open_loop\", \"proportional\"]\n")
+                             .string()},
+                 "experiment.paired_axes");
+  expect_refused({"check", write("bad_families.toml", egg + "[report]\nfamilies = \"fragile egg\"\n").string()},
+                 "report.families");
+}
+
 TEST_F(AdversarialInputs, FilesAndTheCommandLine) {
   expect_refused({"check", write("empty.toml", "").string()}, "empty.toml");
   expect_refused({"check", dir_.string()}, dir_.filename().string());
