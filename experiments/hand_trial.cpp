@@ -99,7 +99,7 @@ class HandLift final {
   [[nodiscard]] Eigen::VectorXd closed_posture() const;
   [[nodiscard]] bool policy_commands() const {
     if (!policy_ || phase_ == Phase::settle || phase_ == Phase::done) return false;
-    return policy_closes_ || is_lifted(phase_) || phase_ == Phase::place || phase_ == Phase::release;
+    return policy_closes_ || is_carried(phase_);
   }
   /// The arm's target: the lift protocol's, or in the place and release phases the pose the
   /// hold left, lowered by the place phase until the policy released.
@@ -232,7 +232,7 @@ void HandLift::run_policy() {
     const Eigen::Vector3d p_L = scene_.hand().link_pose_W(link).inverse() * scene_.tactile_pose_W(f).translation();
     observation_.J_W[static_cast<std::size_t>(f)] = scene_.hand().jacobian_W(link, p_L).topRows<3>();
   }
-  observation_.carrying = is_lifted(phase_) || phase_ == Phase::place || phase_ == Phase::release;
+  observation_.carrying = is_carried(phase_);
   observation_.hand_acceleration_W =
       targets_set_ >= 3 ? Eigen::Vector3d((hand_p_W_[0] - 2.0 * hand_p_W_[1] + hand_p_W_[2]) / (dt_ * dt_))
                         : Eigen::Vector3d::Zero();
@@ -405,23 +405,16 @@ void HandLift::finish() {
 engine::TrialMetrics run_hand_trial(const HandTrialInputs& in, const HandTraceSink& trace,
                                     TrialTiming* timing) {
   require_valid(in.protocol, in.sensors, in.scene.world.time_step_s);
-  if (in.grasp_source != engine::GraspSource::prediction && in.grasp_source != engine::GraspSource::oracle) {
-    if (in.synergy && in.scene.grasp_fingers.empty()) {
-      // A synergy grasps with its own fingers: the object goes between them.
-      HandTrialInputs centred = in;
-      centred.scene.grasp_fingers = in.synergy->sensors();
-      HandLift trial(centred, trace);
-      return trial.run(timing);
-    }
-    HandLift trial(in, trace);
-    return trial.run(timing);
-  }
-  const bool oracle = in.grasp_source == engine::GraspSource::oracle;
-  const engine::HandPregrasp pregrasp =
-      engine::predict_hand_pregrasp(in.scene, in.prediction, oracle, camera_noise_seed(in.seed));
-  if (!pregrasp.T_W_B) return no_grasp_metrics(pregrasp.no_grasp_reason);
   HandTrialInputs placed = in;
-  placed.scene.palm_T_W_B = pregrasp.T_W_B;
+  // A synergy grasps with its own fingers: the automatic pre-grasp puts the object between them.
+  if (in.synergy && placed.scene.grasp_fingers.empty()) placed.scene.grasp_fingers = in.synergy->sensors();
+  if (in.grasp_source == engine::GraspSource::prediction || in.grasp_source == engine::GraspSource::oracle) {
+    const bool oracle = in.grasp_source == engine::GraspSource::oracle;
+    const engine::HandPregrasp pregrasp =
+        engine::predict_hand_pregrasp(in.scene, in.prediction, oracle, camera_noise_seed(in.seed));
+    if (!pregrasp.T_W_B) return no_grasp_metrics(pregrasp.no_grasp_reason);
+    placed.scene.palm_T_W_B = pregrasp.T_W_B;
+  }
   HandLift trial(placed, trace);
   return trial.run(timing);
 }

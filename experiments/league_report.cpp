@@ -96,9 +96,8 @@ std::string percent(double x) {
 
 /// "p % [lo, hi]" of k in n.
 std::string rate(std::uint64_t k, std::uint64_t n) {
-  const Interval ci = wilson_interval(k, n);
-  return (n > 0 ? percent(static_cast<double>(k) / static_cast<double>(n)) : std::string("–")) + " % [" +
-         percent(ci.lo) + ", " + percent(ci.hi) + "]";
+  const double p = n > 0 ? static_cast<double>(k) / static_cast<double>(n) : std::nan("");
+  return rate_with_ci(p, wilson_interval(k, n));
 }
 
 std::string overall_table(const League& league) {
@@ -187,12 +186,10 @@ std::pair<std::string, std::string> league_figure(const League& league) {
   return {data, script};
 }
 
-}  // namespace
-
-std::string league_markdown(const ResultStore& store, const std::vector<ObjectFamily>& families) {
-  const League league = tally(store, families);
+/// league.md's text for a tallied league of experiment `experiment`.
+std::string league_text(const League& league, const std::string& experiment) {
   std::ostringstream os;
-  os << "# League: " << store.meta().experiment << "\n\n"
+  os << "# League: " << experiment << "\n\n"
      << "The same objects, draws and seeds for every policy (experiment.paired_axes). Slip: slid past the "
         "object's tolerance but carried; drop: slid more than "
      << format_number(1e3 * kDropSlip_m) << " mm, out of the grasp.\n\n";
@@ -201,14 +198,22 @@ std::string league_markdown(const ResultStore& store, const std::vector<ObjectFa
   return os.str();
 }
 
+}  // namespace
+
+std::string league_markdown(const ResultStore& store, const std::vector<ObjectFamily>& families) {
+  return league_text(tally(store, families), store.meta().experiment);
+}
+
 LeagueFiles write_league(const ResultStore& store, const std::vector<ObjectFamily>& families,
                          const std::filesystem::path& out_dir, const std::filesystem::path& gnuplot) {
   LeagueFiles files;
+  const League league = tally(store, families);
   files.markdown = out_dir / "league.md";
-  write_file_atomically(files.markdown, league_markdown(store, families));
+  files.text = league_text(league, store.meta().experiment);
+  write_file_atomically(files.markdown, files.text);
   const std::filesystem::path plots = out_dir / "plots";
   std::filesystem::create_directories(plots);
-  const auto [data, script] = league_figure(tally(store, families));
+  const auto [data, script] = league_figure(league);
   write_file_atomically(plots / "league.dat", data);
   write_file_atomically(plots / "league.gp", script);
   const DrawnFigure drawn = draw_figure(gnuplot, plots, "league");

@@ -39,11 +39,13 @@ inline constexpr double kDropSlip_m = 0.02;
 
 struct LeagueFiles {
   std::filesystem::path markdown;  ///< league.md
+  std::string text;                ///< its text
   std::filesystem::path figure;    ///< plots/league.svg, empty if gnuplot could not draw it
   std::string note;                ///< why there is no figure, if there is none
 };
 
-/// Writes league.md into `out_dir` and the figure into out_dir/plots with `gnuplot`.
+/// Writes league.md into `out_dir` and the figure into out_dir/plots with `gnuplot`, from one
+/// pass over the store.
 LeagueFiles write_league(const ResultStore& store, const std::vector<ObjectFamily>& families,
                          const std::filesystem::path& out_dir, const std::filesystem::path& gnuplot);
 

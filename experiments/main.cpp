@@ -100,15 +100,16 @@ void append_paper_table(const Experiment& e, const std::filesystem::path& out_di
   const bool releases = measured(kPlaceMeasureKeys.front()) || measured(kHandoverMeasureKeys.front());
   if (e.file().report_table == PaperTable::none && !releases) return;
   const ResultStore store = ResultStore::open(out_dir / "results.sqlite");
-  std::string table =
-      paper_table_markdown(summarize(store), e.file().report_table, e.file().report_key) +
-      release_report_markdown(store);
+  // Only the bands table needs the group summary (one more pass over the store).
+  std::string table = e.file().report_table == PaperTable::bands
+                          ? paper_table_markdown(summarize(store), e.file().report_table, e.file().report_key)
+                          : std::string();
+  table += release_report_markdown(store);
   if (e.file().report_table == PaperTable::league) {
     const LeagueFiles league = write_league(store, e.file().report_families, out_dir, find_gnuplot());
     if (!league.note.empty()) std::cerr << "griplab: league figure: " << league.note << "\n";
     // summary.md carries the league's tables too, after its own (it is what a run prints).
-    std::string text = league_markdown(store, e.file().report_families);
-    table += "\n" + text.substr(text.find("## "));
+    table += "\n" + league.text.substr(league.text.find("## "));
   }
   std::ifstream in(out_dir / "summary.md");
   std::ostringstream text;

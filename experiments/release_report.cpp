@@ -2,11 +2,11 @@
 
 #include "experiments/number_format.h"
 #include "experiments/release_watch.h"
+#include "experiments/report_writers.h"
 #include "experiments/statistics.h"
 
 #include <algorithm>
 #include <cmath>
-#include <iomanip>
 #include <optional>
 #include <sstream>
 #include <vector>
@@ -27,12 +27,8 @@ bool simulated(const TrialRow& row) {
 
 /// "k / n = p % [lo, hi]".
 std::string share(std::uint64_t k, std::uint64_t n) {
-  std::ostringstream os;
-  const Interval ci = wilson_interval(k, n);
-  os << k << " / " << n << " = " << std::fixed << std::setprecision(1)
-     << (n > 0 ? 100.0 * static_cast<double>(k) / static_cast<double>(n) : 0.0) << " % [" << 100.0 * ci.lo << ", "
-     << 100.0 * ci.hi << "]";
-  return os.str();
+  const double rate = n > 0 ? static_cast<double>(k) / static_cast<double>(n) : 0.0;
+  return std::to_string(k) + " / " + std::to_string(n) + " = " + rate_with_ci(rate, wilson_interval(k, n));
 }
 
 std::string place_section(const ResultStore& store, const std::vector<std::size_t>& col) {

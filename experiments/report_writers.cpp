@@ -166,11 +166,6 @@ std::string format(const char* pattern, Args... args) {
 
 std::string percent(double rate) { return std::isnan(rate) ? "–" : format("%.1f %%", 100.0 * rate); }
 
-std::string rate_with_ci(double rate, const Interval& ci) {
-  if (std::isnan(rate)) return "–";
-  return format("%.1f %% [%.1f, %.1f]", 100.0 * rate, 100.0 * ci.lo, 100.0 * ci.hi);
-}
-
 /// A Markdown table cell: '|' escaped, newlines flattened.
 std::string cell(std::string_view text) {
   std::string out;
@@ -200,6 +195,11 @@ void append_table_header(std::string& out, const std::vector<std::string>& colum
 }
 
 }  // namespace
+
+std::string rate_with_ci(double rate, const Interval& ci) {
+  if (std::isnan(rate)) return "–";
+  return format("%.1f %% [%.1f, %.1f]", 100.0 * rate, 100.0 * ci.lo, 100.0 * ci.hi);
+}
 
 // --- AtomicFile -----------------------------------------------------------------------------
 

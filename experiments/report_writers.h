@@ -107,6 +107,9 @@ struct PolicyComparison {
   ProportionDifference difference;  ///< success_rate(a) - success_rate(b)
 };
 
+/// "75.0 % [30.1, 95.4]": a rate and its interval as the reports print them; "–" for NaN.
+[[nodiscard]] std::string rate_with_ci(double rate, const Interval& ci);
+
 /// Everything the summary reports and plots show, from one pass over the store.
 struct SweepSummary {
   /// The store's meta, except that swept_keys leaves out "policy.name": a group's `policy`

@@ -96,6 +96,12 @@ enum class LiftPhase { settle, close, squeeze, lift, transport, hold, place, rel
   return phase == LiftPhase::lift || phase == LiftPhase::transport || phase == LiftPhase::hold;
 }
 
+/// From the lift on: the arm carries what the hand holds (lift, transport, hold, place,
+/// release), the phases in which a hand policy's HandObservation::carrying is set.
+[[nodiscard]] inline bool is_carried(LiftPhase phase) {
+  return is_lifted(phase) || phase == LiftPhase::place || phase == LiftPhase::release;
+}
+
 [[nodiscard]] const char* phase_name(LiftPhase phase);
 
 /// The phase after `phase` once `in_phase_s` of it have passed, for the timed phases (settle,
